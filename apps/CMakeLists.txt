@@ -1,0 +1,11 @@
+# Thin command-line tools: flags -> settings struct -> one library call -> output.
+function(stormer_app name src)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE ${ARGN} CLI11::CLI11)
+  endif()
+endfunction()
+
+stormer_app(trace-check trace_check.cc stormer_trace)
+stormer_app(benchmark benchmark.cc stormer_sim_bench nlohmann_json::nlohmann_json)
+stormer_app(demo demo.cc stormer_sim)

@@ -1,0 +1,38 @@
+// demo: simulates a short noisy 2v2 episode (every player chases the ball, referee on) and
+// writes it as an .rcg game log for rcssmonitor or soccerwindow2.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "libsim/params.h"
+#include "libsim/rcg_writer.h"
+#include "libsim/scenario.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"stormer demo: a 2v2 episode written as an .rcg game log"};
+  std::string out = "demo.rcg";
+  std::string preset = "v19";
+  stormer::sim::DemoSettings settings;
+  app.add_option("--out", out, "output .rcg path")->capture_default_str();
+  app.add_option("--preset", preset, "parameter preset name or conf file")->capture_default_str();
+  app.add_option("--seed", settings.seed, "world and noise seed")->capture_default_str();
+  app.add_option("--cycles", settings.cycles, "cycles to simulate")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const stormer::sim::Params params = stormer::sim::LoadPreset(preset);
+    std::printf("demo: preset %s, seed %llu, %d cycles -> %s\n", preset.c_str(),
+                static_cast<unsigned long long>(settings.seed), settings.cycles, out.c_str());
+    stormer::sim::RcgWriter writer(out, params);
+    const stormer::sim::DemoResult r = stormer::sim::RunDemoEpisode(
+        params, settings, [&](const stormer::sim::WorldState& s) { writer.Write(s); });
+    writer.Close();
+    std::printf("demo: %d cycles, score %d:%d, %d shows written to %s\n", r.cycles, r.goals_l,
+                r.goals_r, writer.shows_written(), out.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "demo: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

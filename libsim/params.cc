@@ -1,0 +1,484 @@
+// Parameters driven by the X-macro table of params_table.h: the table of names, kinds and
+// member pointers; reading and printing single values; rcssserver's conf-file syntax
+// (server.conf / player.conf: `server::name = value`, `player::name = value`, bare names and
+// the old `name : value` style, `#` and `//` comments); the shipped presets in
+// data/params/<name>.conf; a full conf listing; and a platform-stable FNV-1a hash of every
+// value (reals printed with %.17g, so the text reads back exactly). See params.h and
+// PHYSICS.md §2.
+//
+// Errors at this file boundary are ParamsError with a one-line "FILE:LINE: message".
+// ApplyConf works on a copy and assigns it only when the whole text was accepted.
+#include "libsim/params.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+#include <utility>
+#include <variant>
+
+#ifndef STORMER_DEFAULT_DATA_DIR
+#define STORMER_DEFAULT_DATA_DIR "data"
+#endif
+
+namespace stormer::sim {
+namespace {
+
+// A pointer to the Params field of one parameter.
+using Field = std::variant<double Params::*, int Params::*, bool Params::*, std::string Params::*>;
+
+// One row of the table with its field.
+struct Entry {
+  ParamInfo info;
+  Field field;
+};
+
+// The table rows with their fields: server parameters first, each group sorted by name.
+std::vector<Entry> BuildEntries() {
+  std::vector<Entry> entries;
+#define STORMER_PARAM_ENTRY(is_player, kind, name, def, unit, doc) \
+  entries.push_back(                                               \
+      Entry{ParamInfo{#name, ParamKind::k##kind, is_player, unit, doc}, &Params::name});
+#define STORMER_SERVER_ENTRY(kind, name, def, unit, doc) \
+  STORMER_PARAM_ENTRY(false, kind, name, def, unit, doc)
+#define STORMER_PLAYER_ENTRY(kind, name, def, unit, doc) \
+  STORMER_PARAM_ENTRY(true, kind, name, def, unit, doc)
+  STORMER_SERVER_PARAMS(STORMER_SERVER_ENTRY)
+  STORMER_PLAYER_PARAMS(STORMER_PLAYER_ENTRY)
+#undef STORMER_PLAYER_ENTRY
+#undef STORMER_SERVER_ENTRY
+#undef STORMER_PARAM_ENTRY
+  // Server group first, each group alphabetical (the table is written that way; sorting keeps
+  // the promise of ParamTable() even if a row is added out of order).
+  std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    if (a.info.is_player_param != b.info.is_player_param) return !a.info.is_player_param;
+    return a.info.name < b.info.name;
+  });
+  return entries;
+}
+
+const std::vector<Entry>& Entries() {
+  static const std::vector<Entry> entries = BuildEntries();
+  return entries;
+}
+
+// Indices into Entries() sorted by name, for lookup.
+const std::vector<size_t>& ByName() {
+  static const std::vector<size_t> by_name = [] {
+    const std::vector<Entry>& entries = Entries();
+    std::vector<size_t> idx(entries.size());
+    for (size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+    std::sort(idx.begin(), idx.end(),
+              [&](size_t a, size_t b) { return entries[a].info.name < entries[b].info.name; });
+    return idx;
+  }();
+  return by_name;
+}
+
+const Entry* FindEntry(std::string_view name) {
+  const std::vector<Entry>& entries = Entries();
+  const std::vector<size_t>& by_name = ByName();
+  auto it =
+      std::lower_bound(by_name.begin(), by_name.end(), name,
+                       [&](size_t i, std::string_view n) { return entries[i].info.name < n; });
+  if (it == by_name.end() || entries[*it].info.name != name) return nullptr;
+  return &entries[*it];
+}
+
+bool IsSpace(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v';
+}
+
+std::string_view Trim(std::string_view s) {
+  while (!s.empty() && IsSpace(s.front())) s.remove_prefix(1);
+  while (!s.empty() && IsSpace(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+char Lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
+
+bool EqualsIgnoreCase(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (Lower(a[i]) != Lower(b[i])) return false;
+  }
+  return true;
+}
+
+// A finite real: the whole token must be a strtod number (exponents and hex allowed).
+bool ParseReal(std::string_view text, double* value) {
+  if (text.empty() || IsSpace(text.front())) return false;
+  const std::string s(text);
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size()) return false;
+  if (!std::isfinite(v)) return false;
+  *value = v;
+  return true;
+}
+
+// An int: optional sign and decimal digits only, within range.
+bool ParseInt(std::string_view text, int* value) {
+  if (!text.empty() && text.front() == '+') {
+    text.remove_prefix(1);
+    if (!text.empty() && text.front() == '-') return false;  // "+-3"
+  }
+  int v = 0;
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  const std::from_chars_result r = std::from_chars(first, last, v, 10);
+  if (r.ec != std::errc() || r.ptr != last) return false;
+  *value = v;
+  return true;
+}
+
+bool ParseBool(std::string_view text, bool* value) {
+  for (std::string_view t : {"true", "on", "1"}) {
+    if (EqualsIgnoreCase(text, t)) {
+      *value = true;
+      return true;
+    }
+  }
+  for (std::string_view f : {"false", "off", "0"}) {
+    if (EqualsIgnoreCase(text, f)) {
+      *value = false;
+      return true;
+    }
+  }
+  return false;
+}
+
+// A quoted string ("..." with \" and \\ escapes, or '...' as rcssserver writes them) or one
+// bare word without whitespace or quotes.
+bool ParseString(std::string_view text, std::string* value) {
+  if (text.empty()) return false;
+  const char q = text.front();
+  if (q == '"' || q == '\'') {
+    std::string out;
+    size_t i = 1;
+    for (; i < text.size(); ++i) {
+      const char c = text[i];
+      if (c == q) break;
+      if (q == '"' && c == '\\' && i + 1 < text.size() &&
+          (text[i + 1] == '"' || text[i + 1] == '\\')) {
+        out.push_back(text[++i]);
+        continue;
+      }
+      out.push_back(c);
+    }
+    if (i != text.size() - 1) return false;  // unterminated, or text after the closing quote
+    *value = std::move(out);
+    return true;
+  }
+  for (char c : text) {
+    if (IsSpace(c) || c == '"' || c == '\'') return false;
+  }
+  *value = std::string(text);
+  return true;
+}
+
+std::string FormatReal(double v) {
+  if (v == 0.0) v = 0.0;  // -0 prints as 0: equal Params must print (and hash) equally
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+
+std::string QuoteString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out.push_back('\\');
+    out.push_back(c);
+  }
+  out.push_back('"');
+  return out;
+}
+
+std::string FormatValue(const Params& params, const Entry& entry) {
+  struct Visitor {
+    const Params& p;
+    std::string operator()(double Params::*f) const { return FormatReal(p.*f); }
+    std::string operator()(int Params::*f) const { return std::to_string(p.*f); }
+    std::string operator()(bool Params::*f) const { return p.*f ? "true" : "false"; }
+    std::string operator()(std::string Params::*f) const { return QuoteString(p.*f); }
+  };
+  return std::visit(Visitor{params}, entry.field);
+}
+
+std::string_view Expected(ParamKind kind) {
+  switch (kind) {
+    case ParamKind::kReal:
+      return "a real number";
+    case ParamKind::kInt:
+      return "an integer";
+    case ParamKind::kBool:
+      return "a boolean: true/false/on/off/1/0";
+    case ParamKind::kString:
+      return "a string: \"...\" or one word";
+  }
+  return "a value";
+}
+
+bool SetEntry(Params* params, const Entry& entry, std::string_view value, std::string* error) {
+  struct Visitor {
+    Params* p;
+    std::string_view text;
+    bool operator()(double Params::*f) const { return ParseReal(text, &(p->*f)); }
+    bool operator()(int Params::*f) const { return ParseInt(text, &(p->*f)); }
+    bool operator()(bool Params::*f) const { return ParseBool(text, &(p->*f)); }
+    bool operator()(std::string Params::*f) const { return ParseString(text, &(p->*f)); }
+  };
+  if (std::visit(Visitor{params, value}, entry.field)) return true;
+  if (error != nullptr) {
+    *error = "bad value '" + std::string(value) + "' for " + std::string(entry.info.name) +
+             " (expected " + std::string(Expected(entry.info.kind)) + ")";
+  }
+  return false;
+}
+
+// The line without its comment: `#` or `//` outside quotes starts a comment.
+std::string_view StripComment(std::string_view line) {
+  char quote = 0;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quote != 0) {
+      if (quote == '"' && c == '\\' && i + 1 < line.size()) {
+        ++i;
+      } else if (c == quote) {
+        quote = 0;
+      }
+      continue;
+    }
+    if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '#' || (c == '/' && i + 1 < line.size() && line[i + 1] == '/')) {
+      return line.substr(0, i);
+    }
+  }
+  return line;
+}
+
+// Position of the separator of `name = value` or `name : value` (a single ':', not the '::' of
+// a group prefix), or npos.
+size_t FindSeparator(std::string_view s) {
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '=') return i;
+    if (s[i] == ':') {
+      if (i + 1 < s.size() && s[i + 1] == ':') {
+        ++i;
+        continue;
+      }
+      return i;
+    }
+  }
+  return std::string_view::npos;
+}
+
+bool IsIdentifier(std::string_view s) {
+  if (s.empty()) return false;
+  for (char c : s) {
+    const bool ok =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+// Applies one non-blank, comment-free line to *params; false with *error on failure.
+bool ApplyLine(std::string_view line, Params* params, std::string* error) {
+  const size_t sep = FindSeparator(line);
+  if (sep == std::string_view::npos) {
+    *error = "syntax error: expected 'name = value'";
+    return false;
+  }
+  const std::string_view lhs = Trim(line.substr(0, sep));
+  const std::string_view value = Trim(line.substr(sep + 1));
+  std::string_view group;
+  std::string_view name = lhs;
+  if (const size_t colons = lhs.find("::"); colons != std::string_view::npos) {
+    group = Trim(lhs.substr(0, colons));
+    name = Trim(lhs.substr(colons + 2));
+  }
+  if (!IsIdentifier(name) || (!group.empty() && !IsIdentifier(group)) ||
+      (group.empty() && lhs.find("::") != std::string_view::npos) || value.empty()) {
+    *error = "syntax error: expected 'name = value'";
+    return false;
+  }
+  if (!group.empty() && group != "server" && group != "player") {
+    *error = "unknown parameter '" + std::string(lhs) + "' (groups are server:: and player::)";
+    return false;
+  }
+  const Entry* entry = FindEntry(name);
+  if (entry == nullptr) {
+    *error = "unknown parameter '" + std::string(name) + "'";
+    return false;
+  }
+  const std::string_view group_of_entry = entry->info.is_player_param ? "player" : "server";
+  if (!group.empty() && group != group_of_entry) {
+    *error = "'" + std::string(name) + "' is a " + std::string(group_of_entry) +
+             " parameter (write " + std::string(group_of_entry) + "::" + std::string(name) +
+             ", not " + std::string(group) + "::" + std::string(name) + ")";
+    return false;
+  }
+  return SetEntry(params, *entry, value, error);
+}
+
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) {
+    if (!out.empty()) out += ", ";
+    out += n;
+  }
+  return out.empty() ? "none" : out;
+}
+
+}  // namespace
+
+PlayerType DefaultPlayerType(const Params& params) {
+  PlayerType t;
+  t.player_speed_max = params.player_speed_max;
+  t.stamina_inc_max = params.stamina_inc_max;
+  t.player_decay = params.player_decay;
+  t.inertia_moment = params.inertia_moment;
+  t.dash_power_rate = params.dash_power_rate;
+  t.player_size = params.player_size;
+  t.kickable_margin = params.kickable_margin;
+  t.kick_rand = params.kick_rand;
+  t.extra_stamina = params.extra_stamina;
+  t.effort_max = params.effort_init;
+  t.effort_min = params.effort_min;
+  t.kick_power_rate = params.kick_power_rate;
+  t.foul_detect_probability = params.foul_detect_probability;
+  t.catchable_area_l_stretch = 1.0;
+  return t;
+}
+
+const std::vector<ParamInfo>& ParamTable() {
+  static const std::vector<ParamInfo> table = [] {
+    std::vector<ParamInfo> infos;
+    for (const Entry& e : Entries()) infos.push_back(e.info);
+    return infos;
+  }();
+  return table;
+}
+
+bool SetParam(Params* params, std::string_view name, std::string_view value, std::string* error) {
+  const Entry* entry = FindEntry(name);
+  if (entry == nullptr) {
+    if (error != nullptr) *error = "unknown parameter '" + std::string(name) + "'";
+    return false;
+  }
+  return SetEntry(params, *entry, value, error);  // the parsers write only on success
+}
+
+std::string GetParam(const Params& params, std::string_view name) {
+  const Entry* entry = FindEntry(name);
+  if (entry == nullptr) throw ParamsError("unknown parameter '" + std::string(name) + "'");
+  return FormatValue(params, *entry);
+}
+
+void ApplyConf(std::string_view text, std::string_view filename, Params* params) {
+  Params result = *params;
+  size_t line_number = 0;
+  while (!text.empty() || line_number == 0) {
+    ++line_number;
+    const size_t nl = text.find('\n');
+    const std::string_view raw = text.substr(0, nl);
+    text = (nl == std::string_view::npos) ? std::string_view() : text.substr(nl + 1);
+    const std::string_view line = Trim(StripComment(raw));
+    if (line.empty()) continue;
+    std::string error;
+    if (!ApplyLine(line, &result, &error)) {
+      throw ParamsError(std::string(filename) + ":" + std::to_string(line_number) + ": " + error);
+    }
+  }
+  *params = std::move(result);
+}
+
+void ApplyConfFile(const std::string& path, Params* params) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParamsError(path + ": cannot open file");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  if (in.bad()) throw ParamsError(path + ": cannot read file");
+  ApplyConf(buf.str(), path, params);
+}
+
+std::vector<std::string> PresetNames() {
+  std::vector<std::string> names;
+  std::error_code ec;
+  const std::filesystem::path dir = std::filesystem::path(DataDir()) / "params";
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::filesystem::path& p = it->path();
+    if (p.extension() == ".conf" && it->is_regular_file(ec)) names.push_back(p.stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+Params LoadPreset(const std::string& name_or_path) {
+  Params params;
+  const bool is_path =
+      name_or_path.find('/') != std::string::npos ||
+      (name_or_path.size() >= 5 && name_or_path.compare(name_or_path.size() - 5, 5, ".conf") == 0);
+  if (is_path) {
+    ApplyConfFile(name_or_path, &params);
+    return params;
+  }
+  const std::vector<std::string> names = PresetNames();
+  if (std::find(names.begin(), names.end(), name_or_path) == names.end()) {
+    throw ParamsError("unknown preset '" + name_or_path + "' (known presets: " + JoinNames(names) +
+                      "; looked in " + DataDir() + "/params)");
+  }
+  ApplyConfFile(DataDir() + "/params/" + name_or_path + ".conf", &params);
+  return params;
+}
+
+std::string ParamsToConf(const Params& params) {
+  std::string out =
+      "# stormer parameters: every rcssserver v19 server and player parameter, as conf-file\n"
+      "# text (reals with 17 significant digits, so they read back exactly).\n";
+  bool player_group_started = false;
+  out += "\n# server parameters (server.conf)\n";
+  for (const Entry& e : Entries()) {
+    if (e.info.is_player_param && !player_group_started) {
+      out += "\n# player parameters (player.conf)\n";
+      player_group_started = true;
+    }
+    out += e.info.is_player_param ? "player::" : "server::";
+    out += e.info.name;
+    out += " = ";
+    out += FormatValue(params, e);
+    out += '\n';
+  }
+  return out;
+}
+
+uint64_t ParamsHash(const Params& params) {
+  uint64_t h = 0xCBF29CE484222325ULL;
+  auto add = [&h](std::string_view s) {
+    for (char c : s) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001B3ULL;
+  };
+  for (const Entry& e : Entries()) {
+    add(e.info.name);
+    add("=");
+    add(FormatValue(params, e));
+    add("\n");
+  }
+  return h;
+}
+
+std::string DataDir() {
+  const char* env = std::getenv("STORMER_DATA_DIR");
+  if (env != nullptr && env[0] != '\0') return env;
+  return STORMER_DEFAULT_DATA_DIR;
+}
+
+}  // namespace stormer::sim

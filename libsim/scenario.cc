@@ -1,0 +1,45 @@
+// Scene builders; see scenario.h.
+#include "libsim/scenario.h"
+
+#include <cmath>
+
+namespace stormer::sim {
+
+WorldState Make1v0World(const Params& params, uint64_t seed) {
+  WorldState s = MakeWorld(params, seed);
+  s.AddPlayer(params, Side::kLeft, 1, {0.0, 0.0}, 0.0);
+  s.ball.pos = {0.5, 0.0};
+  s.referee.prev_ball_pos = s.ball.pos;
+  return s;
+}
+
+WorldState Make2v2World(const Params& params, uint64_t seed) {
+  WorldState s = MakeWorld(params, seed);
+  Rng draw(seed, 0x2B2);
+  const Vec2 a1{draw.Uniform(20.0, 30.0), draw.Uniform(-10.0, 10.0)};
+  const double body = draw.Uniform(-kPi / 4, kPi / 4);
+  s.AddPlayer(params, Side::kLeft, 1, a1, body);
+  s.AddPlayer(params, Side::kLeft, 2, a1 + Vec2{draw.Uniform(-5.0, 5.0), draw.Uniform(5.0, 12.0)},
+              body);
+  s.AddPlayer(params, Side::kRight, 1, {draw.Uniform(36.0, 44.0), draw.Uniform(-6.0, 6.0)}, kPi);
+  s.AddPlayer(params, Side::kRight, 2, {draw.Uniform(40.0, 48.0), draw.Uniform(-6.0, 6.0)}, kPi);
+  s.ball.pos = a1 + Vec2::Polar(0.6, body);
+  s.referee.prev_ball_pos = s.ball.pos;
+  s.referee.stuck_ref = s.ball.pos;
+  return s;
+}
+
+Command ChaseBallCommand(const Params& params, const WorldState& s, int i) {
+  const Player& pl = s.players[i];
+  const Vec2 to_ball = s.ball.pos - pl.pos;
+  if (Kickable(params, s, i)) {
+    const Vec2 goal{pl.side == Side::kLeft ? kPitchHalfLength : -kPitchHalfLength, 0.0};
+    const double dir = NormalizeAngle((goal - s.ball.pos).Th() - pl.body);
+    return Command::Kick(100.0, Rad2Deg(dir));
+  }
+  const double off = NormalizeAngle(to_ball.Th() - pl.body);
+  if (std::fabs(off) > Deg2Rad(10.0)) return Command::Turn(Rad2Deg(off));
+  return Command::Dash(100.0);
+}
+
+}  // namespace stormer::sim

@@ -1,0 +1,610 @@
+// One simulation cycle in rcssserver v19's order (PHYSICS.md §3): command intake (§5 kick,
+// §7 turn, §10 catch/tackle, move), dashes at step start (§6), per-object motion with noise,
+// wind and goal posts (§4, §12), object collisions (§9), the referees (§11, referee.cc) and the
+// stamina model (§8). Where the server has a quirk, this file does what the server does and
+// says so.
+#include "libsim/step.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "libsim/collisions.h"
+#include "libsim/referee.h"
+
+namespace stormer::sim {
+namespace {
+
+constexpr double kPostX = kPitchHalfLength - kGoalPostRadius;  // post centre |x| = 52.44
+
+double Clamp(double v, double lo, double hi) { return std::min(hi, std::max(lo, v)); }
+
+// The player_rand a player's actions and motion use (team_actuator_noise scales it).
+double PlayerRand(const Params& p, const Player& pl) {
+  double r = p.player_rand;
+  if (p.team_actuator_noise) r *= (pl.side == Side::kLeft) ? p.prand_factor_l : p.prand_factor_r;
+  return r;
+}
+
+double KickRand(const Params& p, const Player& pl) {
+  double r = pl.type.kick_rand;
+  if (p.team_actuator_noise) {
+    r *= (pl.side == Side::kLeft) ? p.kick_rand_factor_l : p.kick_rand_factor_r;
+  }
+  return r;
+}
+
+// A polar noise vector with radius ~ U[0, max_r] and a uniform direction.
+Vec2 PolarNoise(Rng* rng, double max_r) {
+  const double r = (max_r >= 0.0) ? rng->Uniform(0.0, max_r) : -rng->Uniform(0.0, -max_r);
+  if (r == 0.0) return {};
+  double c, s;
+  rng->UnitCircle(&c, &s);
+  return {r * c, r * s};
+}
+
+// Pending dash of one player, stored at intake and applied at step start (PHYSICS.md §6).
+// Deliberately without member initialisers: Step keeps an array of them on the stack and only
+// reads the entries it wrote.
+struct PendingLeg {
+  bool active;
+  double power;  // clamped dash power
+  double dir;    // clamped and rounded direction, deg
+};
+struct PendingDash {
+  PendingLeg left, right;
+};
+
+// ---- Phase A: command intake -------------------------------------------------------------
+
+void IntakeKick(const Params& p, const StepOptions& opt, WorldState* s, int i, double power,
+                double dir_deg, StepEvents* ev, double* best_kick) {
+  Player& pl = s->players[i];
+  pl.counts.kick++;
+  pl.state_bits |= kKick;
+  if (KickForbidden(s->mode) || !Kickable(p, *s, i)) {
+    pl.state_bits |= kKickFault;
+    return;
+  }
+  power = Clamp(power, p.minpower, p.maxpower);
+  const double dir = Deg2Rad(Clamp(dir_deg, p.minmoment, p.maxmoment));
+  const Vec2 rel = s->ball.pos - pl.pos;
+  const double dir_diff = std::fabs(NormalizeAngle(rel.Th() - pl.body));
+  const double dist_ball = rel.R() - pl.type.player_size - p.ball_size;
+  const double eff = power * pl.type.kick_power_rate *
+                     (1.0 - 0.25 * dir_diff / kPi - 0.25 * dist_ball / pl.type.kickable_margin);
+  Vec2 accel = Vec2::Polar(eff, dir + pl.body);
+  const double kick_rand = KickRand(p, pl);
+  if (opt.noise && kick_rand > 0.0) {
+    const double pos_rate = 0.5 + 0.25 * (dir_diff / kPi + dist_ball / pl.type.kickable_margin);
+    const double speed_rate = 0.5 + 0.5 * (s->ball.vel.R() / (p.ball_speed_max * p.ball_decay));
+    const double max_rand = kick_rand * (power / p.maxpower) * (pos_rate + speed_rate);
+    accel += PolarNoise(&s->rng, max_rand);
+  }
+  s->ball.accel += accel;
+  ev->ball_accelerated = true;
+  ev->kicks++;
+  // Last toucher: the kicker giving the larger acceleration this cycle.
+  const double a2 = accel.R2();
+  if (a2 > *best_kick) {
+    *best_kick = a2;
+    s->referee.last_toucher = i;
+  }
+  if (s->referee.holder == i) s->referee.holder = -1;
+}
+
+void IntakeTurn(const Params& p, const StepOptions& opt, WorldState* s, int i, double moment) {
+  Player& pl = s->players[i];
+  pl.counts.turn++;
+  const double m = Deg2Rad(Clamp(moment, p.minmoment, p.maxmoment));
+  const double r = opt.noise ? PlayerRand(p, pl) : 0.0;
+  const double noise = 1.0 + s->rng.Uniform(-r, r);
+  pl.body_pending =
+      NormalizeAngle(pl.body + noise * m / (1.0 + pl.type.inertia_moment * pl.vel.R()));
+}
+
+// A leg's power clamped and its direction clamped and rounded to dash_angle_step with rint
+// (half to even), as the server does at intake.
+PendingLeg ClampLeg(const Params& p, const DashLeg& leg) {
+  if (!leg.active) return {false, 0.0, 0.0};
+  double dir = Clamp(leg.dir, p.min_dash_angle, p.max_dash_angle);
+  if (dir != 0.0 && p.dash_angle_step > 1e-10) {
+    dir = p.dash_angle_step * std::rint(dir / p.dash_angle_step);
+  }
+  return {true, Clamp(leg.power, p.min_dash_power, p.max_dash_power), dir};
+}
+
+void IntakeCatch(const Params& p, WorldState* s, int i, double dir_deg) {
+  Player& pl = s->players[i];
+  pl.counts.catch_++;
+  const bool mode_ok = s->mode == PlayMode::kPlayOn ||
+                       (s->mode >= PlayMode::kPenaltySetupL && s->mode <= PlayMode::kPenaltyScoreR);
+  if (!pl.goalie || pl.catch_ban_left > 0 || !mode_ok) {
+    pl.state_bits |= kCatchFault;
+    return;
+  }
+  pl.catch_ban_left = p.catch_ban_cycle;
+  const double axis = pl.body + Deg2Rad(Clamp(dir_deg, p.min_catch_angle, p.max_catch_angle));
+  const Vec2 rel = (s->ball.pos - pl.pos).Rotated(-axis);
+  const double stretch = pl.type.catchable_area_l_stretch;
+  const double l_max = p.catchable_area_l * stretch;
+  const double l_min = p.catchable_area_l * (2.0 - stretch);
+  if (rel.x < 0.0 || rel.x > l_max || std::fabs(rel.y) > 0.5 * p.catchable_area_w) {
+    pl.state_bits |= kCatchFault;
+    return;
+  }
+  double prob = p.catch_probability;
+  if (rel.x > l_min && l_max > l_min) {
+    prob = Clamp(p.catch_probability * (1.0 - (rel.x - l_min) / (l_max - l_min)), 0.0, 1.0);
+  }
+  if (!s->rng.Bernoulli(prob)) {
+    // Probabilistic failure: reverse the ball's velocity component along the catch axis.
+    const Vec2 axis_u = Vec2::Polar(1.0, axis);
+    const double along = s->ball.vel.Dot(axis_u);
+    s->ball.accel += axis_u * (-2.0 * along);
+    pl.state_bits |= kCatchFault;
+    return;
+  }
+  pl.state_bits |= kCatch;
+  const Vec2 to_ball = s->ball.pos - pl.pos;
+  const double d = to_ball.R();
+  const double want = p.ball_size + pl.type.player_size;
+  if (d > 0.0) pl.pos = s->ball.pos - to_ball * (want / d);
+  pl.body = to_ball.Th();
+  pl.body_pending = pl.body;
+  pl.vel = {};
+  s->ball.vel = {};
+  s->ball.accel = {};
+  s->referee.holder = i;
+  s->referee.last_toucher = i;
+  RefereeOnCatch(p, s, i);
+}
+
+void IntakeTackle(const Params& p, const StepOptions& opt, WorldState* s, int i, double dir_deg,
+                  StepEvents* ev) {
+  Player& pl = s->players[i];
+  pl.counts.tackle++;
+  pl.tackle_cycles_left = p.tackle_cycles;
+  pl.state_bits |= kTackle;
+  const bool forbidden = KickForbidden(s->mode) && s->mode != PlayMode::kCatchFaultL &&
+                         s->mode != PlayMode::kCatchFaultR;
+  const Vec2 rel = (s->ball.pos - pl.pos).Rotated(-pl.body);
+  const double reach = rel.x > 0.0 ? p.tackle_dist : p.tackle_back_dist;
+  double fail = 1.0;
+  if (reach > 1e-5) {
+    fail = std::pow(std::fabs(rel.x) / reach, p.tackle_exponent) +
+           std::pow(std::fabs(rel.y) / p.tackle_width, p.tackle_exponent);
+  }
+  if (forbidden || fail >= 1.0 || !s->rng.Bernoulli(1.0 - fail)) {
+    pl.state_bits |= kTackleFault;
+    return;
+  }
+  const double theta = Deg2Rad(Clamp(dir_deg, p.minmoment, p.maxmoment));
+  double eff = (p.max_back_tackle_power +
+                (p.max_tackle_power - p.max_back_tackle_power) * (1.0 - std::fabs(theta) / kPi)) *
+               p.tackle_power_rate;
+  eff *= 1.0 - 0.5 * std::fabs(rel.Th()) / kPi;
+  Vec2 accel = Vec2::Polar(eff, pl.body + theta);
+  const double kick_rand = KickRand(p, pl);
+  if (opt.noise && kick_rand > 0.0) {
+    const double pos_rate = 0.5 + 0.5 * (1.0 - fail);
+    const double speed_rate = 0.5 + 0.5 * (s->ball.vel.R() / (p.ball_speed_max * p.ball_decay));
+    const double max_rand = kick_rand * p.tackle_rand_factor * (pos_rate + speed_rate);
+    accel += PolarNoise(&s->rng, max_rand);
+  }
+  s->ball.accel += accel;
+  ev->ball_accelerated = true;
+  s->referee.last_toucher = i;
+  if (s->referee.holder >= 0) s->referee.holder = -1;
+}
+
+void IntakeMove(const Params& p, WorldState* s, int i, double x, double y) {
+  Player& pl = s->players[i];
+  const bool free_move = s->mode == PlayMode::kBeforeKickOff || s->mode == PlayMode::kAfterGoalL ||
+                         s->mode == PlayMode::kAfterGoalR;
+  const bool goalie_move = s->referee.holder == i && pl.goalie_moves < p.goalie_max_moves &&
+                           (s->mode == PlayMode::kFreeKickL || s->mode == PlayMode::kFreeKickR);
+  if (!free_move && !goalie_move) return;
+  pl.counts.move++;
+  // A right-team client's coordinates are mirrored.
+  pl.pos = pl.side == Side::kLeft ? Vec2{x, y} : Vec2{-x, -y};
+  pl.vel = {};
+  pl.accel = {};
+  if (goalie_move) {
+    pl.goalie_moves++;
+    s->ball.pos = pl.pos + Vec2::Polar(pl.type.player_size + p.ball_size, pl.body);
+  }
+  ResolveCollisions(p, s);
+}
+
+void IntakeTurnNeck(const Params& p, WorldState* s, int i, double moment) {
+  Player& pl = s->players[i];
+  pl.counts.turn_neck++;
+  const double m = Deg2Rad(Clamp(moment, p.minneckmoment, p.maxneckmoment));
+  pl.neck_pending = Clamp(pl.neck + m, Deg2Rad(p.minneckang), Deg2Rad(p.maxneckang));
+}
+
+// ---- Phase B1: dash effect (PHYSICS.md §6) ------------------------------------------------
+
+double DirRate(const Params& p, double dir_deg) {
+  const double a = std::fabs(dir_deg);
+  double r;
+  if (a <= 90.0) {
+    r = p.side_dash_rate + (1.0 - p.side_dash_rate) * (1.0 - a / 90.0);
+  } else {
+    r = p.back_dash_rate - (p.back_dash_rate - p.side_dash_rate) * (1.0 - (a - 90.0) / 90.0);
+  }
+  return Clamp(r, 0.0, 1.0);
+}
+
+// The unit vector of the committed body turned by a leg direction (degrees); no trigonometry
+// for the common straight-ahead leg.
+Vec2 LegDirection(Vec2 body_u, double body, double dir_deg) {
+  return dir_deg == 0.0 ? body_u : Vec2::Polar(1.0, body + Deg2Rad(dir_deg));
+}
+
+void ApplyDash(const Params& p, const StepOptions& opt, WorldState* s, int i,
+               const PendingDash& d) {
+  Player& pl = s->players[i];
+  auto cost = [](const PendingLeg& leg) {
+    if (!leg.active) return 0.0;
+    return leg.power >= 0.0 ? leg.power * 0.5 : -leg.power;
+  };
+  const double c_l = cost(d.left);
+  const double c_r = cost(d.right);
+  double total = c_l + c_r;
+  if (total < 1e-5) return;
+  total = std::min(total, pl.stamina + pl.type.extra_stamina);
+  // The server's sequential split: the right share uses the already-rescaled left share.
+  const double c_l2 = total * c_l / (c_l + c_r);
+  const double c_r2 = (c_r > 0.0) ? total * c_r / (c_l2 + c_r) : 0.0;
+
+  const double slowness = (pl.pos.y < 0.0)
+                              ? (pl.side == Side::kLeft ? p.slowness_on_top_for_left_team
+                                                        : p.slowness_on_top_for_right_team)
+                              : 1.0;
+  const Vec2 body_u = pl.BodyUnit();
+  auto leg_accel = [&](const PendingLeg& leg, double c, Vec2 dir_u) -> Vec2 {
+    if (!leg.active) return {};
+    double power = leg.power >= 0.0 ? 2.0 * c : -c;
+    power = Clamp(power, p.min_dash_power, p.max_dash_power);
+    const double mag =
+        std::fabs(pl.effort * power * DirRate(p, leg.dir) * pl.type.dash_power_rate) / slowness;
+    return power < 0.0 ? dir_u * -mag : dir_u * mag;
+  };
+  const Vec2 u_l = d.left.active ? LegDirection(body_u, pl.body, d.left.dir) : Vec2{};
+  const Vec2 u_r = !d.right.active ? Vec2{}
+                   : (d.left.active && d.right.dir == d.left.dir)
+                       ? u_l
+                       : LegDirection(body_u, pl.body, d.right.dir);
+  const Vec2 a_l = leg_accel(d.left, c_l2, u_l);
+  const Vec2 a_r = leg_accel(d.right, c_r2, u_r);
+  pl.accel += (a_l + a_r) * 0.5;
+
+  // Bipedal rotation; the server tests the left leg twice, so only a dash with an active left
+  // leg rotates (a plain dash rotates only when the stamina split above was uneven).
+  if (d.left.active) {
+    const double omega = (a_l - a_r).Dot(body_u) / (2.0 * pl.type.player_size);
+    if (omega != 0.0) {
+      const double r = opt.noise ? PlayerRand(p, pl) : 0.0;
+      pl.body_pending = NormalizeAngle(pl.body + (1.0 + s->rng.Uniform(-r, r)) * omega);
+    }
+  }
+  pl.stamina = std::max(0.0, pl.stamina - total);
+}
+
+// ---- Phase B2: object motion (PHYSICS.md §4) ----------------------------------------------
+
+// The post circle centre nearest to q (the one in q's quadrant).
+Vec2 NearestPost(Vec2 q, double goal_half_width) {
+  const double py = goal_half_width + kGoalPostRadius;
+  return {q.x > 0.0 ? kPostX : -kPostX, q.y > 0.0 ? py : -py};
+}
+
+// First intersection parameter in (0, 1] of segment a->b with a circle, or -1.
+double SegmentCircle(Vec2 a, Vec2 b, Vec2 c, double r) {
+  const Vec2 d = b - a;
+  const Vec2 f = a - c;
+  const double A = d.R2();
+  if (A <= 0.0) return -1.0;
+  const double B = 2.0 * f.Dot(d);
+  const double C = f.R2() - r * r;
+  const double disc = B * B - 4.0 * A * C;
+  if (disc <= 0.0) return -1.0;  // tangent touch is not a hit
+  const double sq = std::sqrt(disc);
+  const double t1 = (-B - sq) / (2.0 * A);
+  if (t1 > 0.0 && t1 <= 1.0) return t1;
+  return -1.0;
+}
+
+// Goal posts: push out of a post and reflect, then a swept test along the step
+// (PHYSICS.md §4.5). Returns true on a post collision; *pos, *vel updated, *target = new pos.
+bool CollidePosts(const Params& p, double radius, Rng* rng, Vec2* pos, Vec2* vel, Vec2* target) {
+  const double half = 0.5 * p.goal_width;
+  const double R = kGoalPostRadius + radius;
+  bool hit = false;
+  // a. Inside a post circle: out radially, reflect the velocity.
+  for (int guard = 0; guard < 10; ++guard) {
+    const Vec2 c = NearestPost(*pos, half);
+    Vec2 rel = *pos - c;
+    if (rel.R2() >= R * R) break;
+    hit = true;
+    double d = rel.R();
+    if (d <= 0.0) {
+      double cs, sn;
+      rng->UnitCircle(&cs, &sn);
+      rel = {cs, sn};
+      d = 1.0;
+    }
+    Vec2 out = c + rel * (R / d);
+    while ((out - c).R2() <= R * R) out = c + (out - c) * 1.01;
+    *pos = out;
+    if (vel->x != 0.0 || vel->y != 0.0) {
+      const Vec2 n = (*pos - c) / (*pos - c).R();
+      *vel -= n * (2.0 * vel->Dot(n));
+    }
+  }
+  // b. Swept test along the step.
+  Vec2 q = *pos + *vel;
+  for (int guard = 0; guard < 10 && !(q == *pos); ++guard) {
+    const Vec2 c1 = NearestPost(*pos, half);
+    const Vec2 c2 = NearestPost(q, half);
+    double t = SegmentCircle(*pos, q, c1, R);
+    Vec2 c = c1;
+    if (t < 0.0 && !(c2 == c1)) {
+      t = SegmentCircle(*pos, q, c2, R);
+      c = c2;
+    }
+    if (t < 0.0) break;
+    hit = true;
+    const Vec2 hit_pt = *pos + (q - *pos) * t;
+    Vec2 rem = q - hit_pt;
+    const double theta = (c - hit_pt).Th();
+    // The server nudges by polar(1e-10, theta + 180) with 180 taken as radians.
+    *pos = hit_pt + Vec2::Polar(1e-10, theta + 180.0);
+    const Vec2 n = Vec2::Polar(1.0, theta);
+    rem -= n * (2.0 * rem.Dot(n));
+    const double speed = vel->R();
+    const double rem_len = rem.R();
+    if (rem_len > 0.0) *vel = rem * (speed / rem_len);
+    q = *pos + rem;
+  }
+  *target = q;
+  return hit;
+}
+
+struct MotionModel {
+  double accel_max, speed_max, rand, decay, radius, weight;
+};
+
+// The moving part of one object: position, velocity and pending acceleration.
+struct Kinematics {
+  Vec2 pos;
+  Vec2 vel;
+  Vec2 accel;
+};
+
+// The per-object update "_inc" of PHYSICS.md §4, for one object. Works on a local copy so that
+// the compiler keeps it in registers. Returns true on a goal-post collision.
+bool MoveObject(const Params& p, const StepOptions& opt, const MotionModel& m, Vec2 wind,
+                double wind_rand, Rng* rng, Kinematics* k, Vec2* vel_after_accel) {
+  Vec2 pos = k->pos;
+  Vec2 vel = k->vel;
+  const Vec2 accel = k->accel;
+  double speed = -1.0;  // |v| once known
+  if (accel.x != 0.0 || accel.y != 0.0) {
+    const double a2 = accel.R2();
+    vel += (a2 > m.accel_max * m.accel_max) ? accel * (m.accel_max / std::sqrt(a2)) : accel;
+    speed = vel.R();
+    if (speed > m.speed_max) {
+      vel *= m.speed_max / speed;
+      speed = -1.0;  // recompute: the scaled length may differ from speed_max in the last bit
+    }
+  }
+  if (vel_after_accel) *vel_after_accel = vel;
+  if (opt.noise && m.rand > 0.0 && (vel.x != 0.0 || vel.y != 0.0)) {
+    if (speed < 0.0) speed = vel.R();
+    vel += PolarNoise(rng, m.rand * speed);
+  }
+  if (wind_rand >= 1e-10) {
+    const double v = vel.R();
+    Vec2 w = wind;
+    if (opt.noise)
+      w += Vec2{rng->Uniform(-wind_rand, wind_rand), rng->Uniform(-wind_rand, wind_rand)};
+    vel += w * (v / (m.weight * 10000.0));
+  }
+  bool post = false;
+  // Nothing between p and p + v comes near a post circle (all have |x| >= 52.44 - R).
+  if (std::fabs(pos.x) + std::fabs(vel.x) < kPostX - kGoalPostRadius - m.radius) {
+    pos += vel;
+  } else {
+    Vec2 target;
+    post = CollidePosts(p, m.radius, rng, &pos, &vel, &target);
+    pos = target;
+  }
+  k->pos = pos;
+  k->vel = vel * m.decay;
+  k->accel = {};
+  return post;
+}
+
+void MoveAll(const Params& p, const StepOptions& opt, WorldState* s, StepEvents* ev) {
+  const double wind_rand = p.wind_none ? 0.0 : s->wind_rand;
+  const Vec2 wind = p.wind_none ? Vec2{} : s->wind;
+  // Order: the server shuffles {ball, players} before the per-object updates; the objects do
+  // not interact there, and our noise draws are i.i.d., so a fixed order gives the same
+  // distribution (PHYSICS.md §3 B2) and saves a shuffle.
+  const MotionModel ball_model{p.ball_accel_max, p.ball_speed_max, p.ball_rand,
+                               p.ball_decay,     p.ball_size,      p.ball_weight};
+  if (s->referee.holder < 0) {
+    Kinematics k{s->ball.pos, s->ball.vel, s->ball.accel};
+    ev->post_collision =
+        MoveObject(p, opt, ball_model, wind, wind_rand, &s->rng, &k, &ev->ball_vel_after_accel);
+    s->ball.pos = k.pos;
+    s->ball.vel = k.vel;
+    s->ball.accel = k.accel;
+  } else {
+    ev->ball_vel_after_accel = s->ball.vel;
+  }
+  for (int i = 0; i < s->num_players; ++i) {
+    Player& pl = s->players[i];
+    const double slow = pl.pos.y < 0.0 ? (pl.side == Side::kLeft ? p.slowness_on_top_for_left_team
+                                                                 : p.slowness_on_top_for_right_team)
+                                       : 1.0;
+    const MotionModel model{p.player_accel_max * slow, pl.type.player_speed_max * slow,
+                            PlayerRand(p, pl),         pl.type.player_decay,
+                            pl.type.player_size,       p.player_weight};
+    pl.body = pl.body_pending;
+    pl.neck = pl.neck_pending;
+    Kinematics k{pl.pos, pl.vel, pl.accel};
+    if (MoveObject(p, opt, model, wind, wind_rand, &s->rng, &k, nullptr)) {
+      pl.state_bits |= kPostCollide;
+    }
+    pl.pos = k.pos;
+    pl.vel = k.vel;
+    pl.accel = k.accel;
+  }
+  if (ResolveCollisions(p, s)) ev->ball_collided = true;
+  if (s->referee.holder >= 0) {
+    const Player& g = s->players[s->referee.holder];
+    s->ball.pos = g.pos + Vec2::Polar(g.type.player_size + p.ball_size, g.body);
+    s->ball.vel = {};
+  }
+}
+
+// ---- Phase B4: stamina (PHYSICS.md §8) ----------------------------------------------------
+
+void UpdateStamina(const Params& p, Player* pl) {
+  if (pl->stamina <= p.recover_dec_thr * p.stamina_max) {
+    if (pl->recovery > p.recover_min) pl->recovery -= p.recover_dec;
+    pl->recovery = std::max(pl->recovery, p.recover_min);
+  }
+  if (pl->stamina <= p.effort_dec_thr * p.stamina_max) {
+    if (pl->effort > pl->type.effort_min) pl->effort -= p.effort_dec;
+    pl->effort = std::max(pl->effort, pl->type.effort_min);
+  }
+  if (pl->stamina >= p.effort_inc_thr * p.stamina_max && pl->effort < pl->type.effort_max) {
+    pl->effort = std::min(pl->effort + p.effort_inc, pl->type.effort_max);
+  }
+  double inc = std::min(pl->recovery * pl->type.stamina_inc_max, p.stamina_max - pl->stamina);
+  if (p.stamina_capacity >= 0.0) inc = std::min(inc, pl->capacity);
+  pl->stamina = std::min(pl->stamina + inc, p.stamina_max);
+  if (p.stamina_capacity >= 0.0) pl->capacity = std::max(0.0, pl->capacity - inc);
+}
+
+}  // namespace
+
+bool Kickable(const Params& p, const WorldState& s, int i) {
+  const Player& pl = s.players[i];
+  const double r = pl.type.player_size + p.ball_size + pl.type.kickable_margin;
+  return (s.ball.pos - pl.pos).R2() <= r * r;
+}
+
+Vec2 KickAccel(const Params& p, const WorldState& s, int i, double power, double dir_deg) {
+  if (!Kickable(p, s, i)) return {};
+  const Player& pl = s.players[i];
+  power = Clamp(power, p.minpower, p.maxpower);
+  const double dir = Deg2Rad(Clamp(dir_deg, p.minmoment, p.maxmoment));
+  const Vec2 rel = s.ball.pos - pl.pos;
+  const double dir_diff = std::fabs(NormalizeAngle(rel.Th() - pl.body));
+  const double dist_ball = rel.R() - pl.type.player_size - p.ball_size;
+  const double eff = power * pl.type.kick_power_rate *
+                     (1.0 - 0.25 * dir_diff / kPi - 0.25 * dist_ball / pl.type.kickable_margin);
+  return Vec2::Polar(eff, dir + pl.body);
+}
+
+StepEvents Step(const Params& p, WorldState* s, std::span<const Command> commands,
+                const StepOptions& opt) {
+  StepEvents ev;
+  const int n = s->num_players;
+  PendingDash dashes[WorldState::kMaxPlayers];  // valid where dash_mask has the bit
+  uint32_t dash_mask = 0;
+  double best_kick = -1.0;
+
+  // Per-cycle state bits start afresh; tackle bits stay while the tackle lock lasts.
+  for (int i = 0; i < n; ++i) {
+    Player& pl = s->players[i];
+    pl.state_bits = kStand | (pl.goalie ? kGoalie : 0u) |
+                    (pl.tackle_cycles_left > 0 ? (pl.state_bits & (kTackle | kTackleFault)) : 0u);
+    pl.body_pending = pl.body;
+    pl.neck_pending = pl.neck;
+  }
+
+  // Phase A: intake, in player index order.
+  const int nc = std::min<int>(n, static_cast<int>(commands.size()));
+  for (int i = 0; i < nc; ++i) {
+    const Command& c = commands[i];
+    Player& pl = s->players[i];
+    const bool locked = pl.tackle_cycles_left > 0;
+    if (!locked) {
+      switch (c.type) {
+        case CommandType::kNone:
+          break;
+        case CommandType::kKick:
+          IntakeKick(p, opt, s, i, c.power, c.dir, &ev, &best_kick);
+          break;
+        case CommandType::kDash:
+          pl.counts.dash++;
+          dash_mask |= 1u << i;
+          dashes[i].left = ClampLeg(p, c.left);
+          dashes[i].right = ClampLeg(p, c.right);
+          break;
+        case CommandType::kTurn:
+          IntakeTurn(p, opt, s, i, c.dir);
+          break;
+        case CommandType::kCatch:
+          IntakeCatch(p, s, i, c.dir);
+          break;
+        case CommandType::kTackle:
+          IntakeTackle(p, opt, s, i, c.dir, &ev);
+          break;
+        case CommandType::kMove:
+          IntakeMove(p, s, i, c.x, c.y);
+          break;
+      }
+    }
+    if (c.turn_neck) IntakeTurnNeck(p, s, i, c.neck_moment);
+  }
+
+  // Phase B1: dashes at step start, then the per-cycle lock counters tick down.
+  for (int i = 0; i < n; ++i) {
+    if (dash_mask & (1u << i)) ApplyDash(p, opt, s, i, dashes[i]);
+    Player& pl = s->players[i];
+    if (pl.tackle_cycles_left > 0) pl.tackle_cycles_left--;
+  }
+
+  // Phase B2: motion by play mode.
+  const PlayMode mode_before = s->mode;
+  ev.ball_vel_after_accel = s->ball.vel;
+  s->cycle++;
+  if (s->mode == PlayMode::kBeforeKickOff) {
+    for (int i = 0; i < n; ++i) {
+      Player& pl = s->players[i];
+      pl.body = pl.body_pending;
+      pl.neck = pl.neck_pending;
+      pl.vel = {};
+      pl.accel = {};
+    }
+  } else if (s->mode == PlayMode::kTimeOver) {
+    // Nothing moves after the final whistle.
+  } else if (ClockStopped(s->mode)) {
+    s->referee.holder = -1;
+    MoveAll(p, opt, s, &ev);
+    if (opt.referee) RunReferees(p, s, &ev);
+    if (s->mode != mode_before) s->time++;
+  } else {
+    MoveAll(p, opt, s, &ev);
+    s->time++;
+    if (opt.referee) RunReferees(p, s, &ev);
+  }
+  ev.mode_changed = s->mode != mode_before;
+
+  // Phase B4: stamina and goalie catch ban.
+  for (int i = 0; i < n; ++i) {
+    Player& pl = s->players[i];
+    UpdateStamina(p, &pl);
+    if (pl.catch_ban_left > 0) pl.catch_ban_left--;
+  }
+  return ev;
+}
+
+}  // namespace stormer::sim

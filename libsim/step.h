@@ -1,0 +1,52 @@
+// One simulation cycle: Step(params, state, commands) in rcssserver v19's order
+// (PHYSICS.md §3): command intake (kick, turn, tackle, catch, move act at once; dash is stored),
+// dashes at step start, per-object motion with noise and goal posts (§4), object collisions
+// (§9), referees (§11), stamina (§8).
+//
+// Step allocates nothing and throws nothing. Commands beyond num_players are ignored; a player
+// without a command (shorter span) does nothing.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "libsim/command.h"
+#include "libsim/params.h"
+#include "libsim/world_state.h"
+
+namespace stormer::sim {
+
+/// Switches that are not server parameters (they do not change the Params hash).
+struct StepOptions {
+  bool noise = true;    // false: every noise source off (kick, turn, dash rotation, motion, wind)
+  bool referee = true;  // false: no referee at all, as in rcssserver's coach mode w/o referee
+};
+
+/// What happened in a step (diagnostics for MDPs and tools).
+struct StepEvents {
+  // The ball's velocity right after this cycle's accelerations (kicks and tackles, their noise
+  // included, after the accel and speed clamps), before motion noise and decay: the "departure
+  // velocity" u a kick produced. Equal to the pre-step velocity when nothing accelerated it.
+  Vec2 ball_vel_after_accel;
+  bool ball_accelerated = false;  // some kick or tackle pushed the ball
+  int kicks = 0;                  // effective kicks this cycle
+  bool ball_collided = false;     // the ball touched a player (§9)
+  bool post_collision = false;    // the ball hit a goal post
+  bool goal_l = false;            // the left team scored this cycle
+  bool goal_r = false;            // the right team scored this cycle
+  bool mode_changed = false;
+};
+
+/// Advances *state by one cycle. commands[i] is player i's command.
+StepEvents Step(const Params& params, WorldState* state, std::span<const Command> commands,
+                const StepOptions& options = {});
+
+/// True iff the ball is within player i's kickable area (PHYSICS.md §5.2).
+bool Kickable(const Params& params, const WorldState& state, int player);
+
+/// The acceleration a kick would give the ball before noise (PHYSICS.md §5.3-5.5), zero if not
+/// kickable. Power and direction are clamped as by Step.
+Vec2 KickAccel(const Params& params, const WorldState& state, int player, double power,
+               double dir_deg);
+
+}  // namespace stormer::sim

@@ -1,0 +1,36 @@
+# One GoogleTest executable per source folder; test files mirror the sources
+# (tests/libsim/step_test.cc tests libsim/step.cc).
+include(GoogleTest)
+
+function(stormer_test_dir name dir)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cc)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(${name} ${srcs})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE STORMER_SOURCE_DIR="${STORMER_ROOT}")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT
+                       "STORMER_DATA_DIR=${STORMER_ROOT}/data")
+endfunction()
+
+stormer_test_dir(libsim_tests libsim stormer_sim)
+stormer_test_dir(libsim_trace_tests libsim/trace stormer_trace)
+if(TARGET stormer_rl)
+  stormer_test_dir(librl_tests librl stormer_rl)
+endif()
+if(TARGET stormer_skills)
+  stormer_test_dir(skills_tests skills stormer_skills)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps)
+  stormer_test_dir(apps_tests apps stormer_sim)
+endif()
+
+# Catch2 micro-benchmarks (not tests: run by hand, never with time limits in ctest).
+file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cc)
+if(bench_srcs)
+  add_executable(microbench ${bench_srcs})
+  target_link_libraries(microbench PRIVATE stormer_sim Catch2::Catch2)
+  target_compile_definitions(microbench PRIVATE CATCH_CONFIG_ENABLE_BENCHMARKING)
+endif()

@@ -1,0 +1,347 @@
+// Tests of libsim/step.cc: every worked example of PHYSICS.md §14 to its stated digits, the
+// §15 invariants, and determinism (golden hash, lockstep copies, seeds).
+#include "libsim/step.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "libsim/scenario.h"
+
+namespace stormer::sim {
+namespace {
+
+constexpr double kTol = 1e-6;
+const StepOptions kExact{.noise = false, .referee = false};
+
+Params Quiet() {
+  Params p;
+  p.ball_rand = 0.0;
+  p.player_rand = 0.0;
+  p.kick_rand = 0.0;
+  return p;
+}
+
+// A world with one left player at `pos` facing `body_deg`, and the ball.
+WorldState OnePlayer(const Params& p, Vec2 pos, double body_deg, Vec2 ball, Vec2 ball_vel) {
+  WorldState s = MakeWorld(p, 1);
+  s.AddPlayer(p, Side::kLeft, 1, pos, Deg2Rad(body_deg));
+  s.ball.pos = ball;
+  s.ball.vel = ball_vel;
+  s.referee.prev_ball_pos = ball;
+  return s;
+}
+
+StepEvents StepOne(const Params& p, WorldState* s, const Command& c,
+                   const StepOptions& o = kExact) {
+  return Step(p, s, std::span<const Command>(&c, 1), o);
+}
+
+void ExpectVec(Vec2 v, double x, double y, double tol = kTol) {
+  EXPECT_NEAR(v.x, x, tol);
+  EXPECT_NEAR(v.y, y, tol);
+}
+
+TEST(StepTest, Example14_1KickDeadAhead) {
+  const Params p = Quiet();
+  WorldState s = OnePlayer(p, {0, 0}, 0, {0.5, 0}, {0, 0});
+  EXPECT_NEAR(KickAccel(p, s, 0, 100, 0).x, 2.5891071, kTol);
+  const StepEvents ev = StepOne(p, &s, Command::Kick(100, 0));
+  ExpectVec(ev.ball_vel_after_accel, 2.5891071, 0);
+  ExpectVec(s.ball.pos, 3.0891071, 0);
+  ExpectVec(s.ball.vel, 2.4337607, 0);
+  StepOne(p, &s, Command::None());
+  ExpectVec(s.ball.pos, 5.5228678, 0);
+  ExpectVec(s.ball.vel, 2.2877350, 0);
+  EXPECT_EQ(s.players[0].state_bits, kStand);
+  for (int i = 0; i < 400; ++i) StepOne(p, &s, Command::None());
+  EXPECT_NEAR(s.ball.pos.x, 43.6518, 1e-4);  // rest point 0.5 + 2.5891071/0.06
+}
+
+TEST(StepTest, Example14_2KickSpeedClamp) {
+  const Params p = Quiet();
+  WorldState s = OnePlayer(p, {10, -5}, 90, {10.6, -5}, {1.0, 0});
+  EXPECT_NEAR(KickAccel(p, s, 0, 100, -90).x, 2.1551786, kTol);
+  StepOne(p, &s, Command::Kick(100, -90));
+  ExpectVec(s.ball.pos, 13.6, -5);
+  ExpectVec(s.ball.vel, 2.82, 0);
+}
+
+TEST(StepTest, Example14_3StopBall) {
+  const Params p = Quiet();
+  WorldState s = OnePlayer(p, {0, 0}, 0, {0.7, 0}, {1.2, 0.5});
+  StepOne(p, &s, Command::Kick(54.2514, -157.38));
+  ExpectVec(s.ball.pos, 0.7, 0, 1e-4);
+  EXPECT_LT(s.ball.vel.R(), 1e-4);
+}
+
+TEST(StepTest, Example14_4ForwardDash) {
+  const Params p = Quiet();
+  WorldState s = OnePlayer(p, {0, 0}, 0, {50, -37}, {0, 0});
+  const double pos[] = {0.6, 1.44, 2.376, 3.3504};
+  const double vel[] = {0.24, 0.336, 0.3744, 0.38976};
+  const double stamina[] = {7945, 7890, 7835, 7780};
+  const double capacity[] = {130555, 130510, 130465, 130420};
+  for (int c = 0; c < 4; ++c) {
+    StepOne(p, &s, Command::Dash(100));
+    ExpectVec(s.players[0].pos, pos[c], 0);
+    ExpectVec(s.players[0].vel, vel[c], 0);
+    EXPECT_NEAR(s.players[0].stamina, stamina[c], kTol);
+    EXPECT_NEAR(s.players[0].capacity, capacity[c], kTol);
+  }
+}
+
+struct OmniCase {
+  Command command;
+  Vec2 pos, vel;
+  double stamina_cost;
+  double body_turn_rad;
+};
+
+TEST(StepTest, Example14_5OmniDashes) {
+  const Params p = Quiet();
+  const std::vector<OmniCase> cases = {
+      {Command::Dash(100, 45), {0.2969848, 0.2969848}, {0.1187939, 0.1187939}, 100, 0},
+      {Command::Dash(100, 90), {0, 0.24}, {0, 0.096}, 100, 0},
+      {Command::Dash(100, 135), {-0.2333452, 0.2333452}, {-0.0933381, 0.0933381}, 100, 0},
+      {Command::Dash(100, 180), {-0.42, 0}, {-0.168, 0}, 100, 0},
+      {Command::Dash(-100), {0, 0}, {0, 0}, 0, 0},
+      {Command::DashLegs({true, 100, 0}, {}), {0.3, 0}, {0.12, 0}, 50, 1.0},
+      {Command::DashLegs({}, {true, 100, 0}), {0.3, 0}, {0.12, 0}, 50, 0},
+  };
+  for (const OmniCase& c : cases) {
+    SCOPED_TRACE(FormatCommand(c.command));
+    WorldState s = OnePlayer(p, {0, 0}, 0, {50, -37}, {0, 0});
+    StepOne(p, &s, c.command);
+    ExpectVec(s.players[0].pos, c.pos.x, c.pos.y);
+    ExpectVec(s.players[0].vel, c.vel.x, c.vel.y);
+    // Stamina after the dash, before the recovery increment of 45.
+    EXPECT_NEAR(s.players[0].stamina, std::min(8000.0, 8000 - c.stamina_cost + 45), kTol);
+    EXPECT_NEAR(s.players[0].body, c.body_turn_rad, kTol);
+  }
+}
+
+TEST(StepTest, Example14_5LeftLegRotationNoise) {
+  const Params p;  // player_rand 0.1: rotation 1.0 rad x U[0.9, 1.1]
+  for (uint64_t seed = 1; seed <= 50; ++seed) {
+    WorldState s = OnePlayer(p, {0, 0}, 0, {50, -37}, {0, 0});
+    s.rng.Seed(seed);
+    StepOne(p, &s, Command::DashLegs({true, 100, 0}, {}), {.noise = true, .referee = false});
+    EXPECT_GE(s.players[0].body, 0.9 - 1e-12);
+    EXPECT_LE(s.players[0].body, 1.1 + 1e-12);
+  }
+}
+
+TEST(StepTest, Example14_6Turns) {
+  const Params p = Quiet();
+  WorldState s = OnePlayer(p, {0, 0}, 0, {50, -37}, {0, 0});
+  StepOne(p, &s, Command::Turn(60));
+  EXPECT_NEAR(Rad2Deg(s.players[0].body), 60.0, kTol);
+
+  s = OnePlayer(p, {0, 0}, 0, {50, -37}, {0, 0});
+  s.players[0].vel = {0.3, 0.4};
+  StepOne(p, &s, Command::Turn(90));
+  EXPECT_NEAR(Rad2Deg(s.players[0].body), 25.714286, kTol);
+
+  s = OnePlayer(p, {0, 0}, 0, {50, -37}, {0, 0});
+  StepOne(p, &s, Command::Dash(100));
+  StepOne(p, &s, Command::Turn(180));
+  EXPECT_NEAR(Rad2Deg(s.players[0].body), 81.818182, kTol);
+
+  // Noisy turn at rest: 60 deg x U[0.9, 1.1].
+  const Params noisy;
+  for (uint64_t seed = 1; seed <= 50; ++seed) {
+    s = OnePlayer(noisy, {0, 0}, 0, {50, -37}, {0, 0});
+    s.rng.Seed(seed);
+    StepOne(noisy, &s, Command::Turn(60), {.noise = true, .referee = false});
+    EXPECT_GE(Rad2Deg(s.players[0].body), 54.0 - 1e-9);
+    EXPECT_LE(Rad2Deg(s.players[0].body), 66.0 + 1e-9);
+  }
+}
+
+TEST(StepTest, Example14_7ExhaustedDash) {
+  const Params p = Quiet();
+  WorldState s = OnePlayer(p, {0, 0}, 0, {50, -37}, {0, 0});
+  s.players[0].stamina = 0;
+  s.players[0].effort = 0.6;
+  StepOne(p, &s, Command::Dash(100));
+  // push 0.21 along the body, body turned by -0.1 rad; the motion uses the new body only for
+  // the next cycle (dash direction = committed body).
+  ExpectVec(s.players[0].pos, 0.21, 0);
+  EXPECT_NEAR(s.players[0].body, -0.1, kTol);
+  // max(0, 0 - 50), then R drops to 0.998 (S <= 2400) and adds 0.998 * 45.
+  EXPECT_NEAR(s.players[0].stamina, 44.91, kTol);
+}
+
+TEST(StepTest, Example14_8StaminaThresholds) {
+  const Params p = Quiet();
+  WorldState s = OnePlayer(p, {0, 0}, 0, {50, -37}, {0, 0});
+  for (int n = 1; n <= 100; ++n) {
+    StepOne(p, &s, Command::Dash(100));
+    ASSERT_NEAR(s.players[0].stamina, 8000 - 55.0 * n, kTol) << "cycle " << n;
+    // Keep the player from running away (stamina does not depend on position).
+    s.players[0].pos = {0, 0};
+  }
+  StepOne(p, &s, Command::Dash(100));
+  EXPECT_NEAR(s.players[0].recovery, 0.998, kTol);
+  EXPECT_NEAR(s.players[0].effort, 0.995, kTol);
+  EXPECT_NEAR(s.players[0].stamina, 2444.91, kTol);
+}
+
+TEST(StepTest, Example14_9BallPlayerCollision) {
+  // Set up the post-motion state of the example directly: player (0,0) moving (1,0) so that
+  // after decay it has (0.4, 0); ball arriving at (0.2, 0) with decayed velocity (1, 0).
+  const Params p = Quiet();
+  WorldState s = OnePlayer(p, {-1.0, 0}, 0, {0.2 - 1.0 / 0.94, 0}, {1.0 / 0.94, 0});
+  s.players[0].vel = {1.0, 0};
+  StepOne(p, &s, Command::None());
+  ExpectVec(s.ball.pos, 0.2925, 0);
+  ExpectVec(s.players[0].pos, -0.0925, 0);
+  ExpectVec(s.ball.vel, -0.1, 0);
+  ExpectVec(s.players[0].vel, -0.04, 0);
+  EXPECT_EQ(s.players[0].state_bits, kStand | kBallToPlayer | kBallCollide);
+
+  // Outside play_on the ball stays and the player is pushed off it.
+  WorldState t = OnePlayer(p, {-1.0, 0}, 0, {0.2 - 1.0 / 0.94, 0}, {1.0 / 0.94, 0});
+  t.players[0].vel = {1.0, 0};
+  t.mode = PlayMode::kFreeKickL;
+  StepOne(p, &t, Command::None());
+  ExpectVec(t.ball.pos, 0.2, 0);
+  ExpectVec(t.players[0].pos, -0.185, 0);
+}
+
+TEST(StepTest, Example14_10GoalAndKickOff) {
+  const Params p = Quiet();
+  WorldState s = OnePlayer(p, {45, 0}, 0, {51.0, 2.0}, {2.0, 0.5});
+  s.time = 100;
+  const StepOptions ref{.noise = false, .referee = true};
+  const StepEvents g = StepOne(p, &s, Command::None(), ref);
+  EXPECT_TRUE(g.goal_l);
+  EXPECT_EQ(s.mode, PlayMode::kAfterGoalL);
+  EXPECT_EQ(s.score_l, 1);
+  ExpectVec(s.ball.pos, 53.0, 2.5);
+  ExpectVec(s.ball.vel, 0, 0);
+  const int t_goal = s.time;
+  ExpectVec(s.players[0].pos, 45, 0);
+  for (int k = 1; k <= 50; ++k) {
+    StepOne(p, &s, Command::None(), ref);
+    ASSERT_EQ(s.time, t_goal) << k;
+    ASSERT_EQ(s.mode, PlayMode::kAfterGoalL) << k;
+    EXPECT_NEAR((s.players[0].pos - s.ball.pos).R(), 9.45001, 1e-5);
+  }
+  ExpectVec(s.players[0].pos, 43.9802, -0.318702, 1e-4);
+  StepOne(p, &s, Command::None(), ref);
+  EXPECT_EQ(s.mode, PlayMode::kKickOffR);
+  EXPECT_EQ(s.time, t_goal + 1);
+  ExpectVec(s.ball.pos, 0, 0);
+  ExpectVec(s.players[0].pos, -6.47722, -6.88100, 1e-5);
+  StepOne(p, &s, Command::None(), ref);
+  EXPECT_EQ(s.time, t_goal + 2);
+  EXPECT_NEAR(s.players[0].pos.R(), 9.45001, 1e-6);
+}
+
+TEST(StepTest, GoalLineOutsideGoalGivesGoalKick) {
+  const Params p = Quiet();
+  WorldState s = OnePlayer(p, {46, 10}, 0, {52.0, 10.0}, {1.0, 0.2});
+  const StepOptions ref{.noise = false, .referee = true};
+  StepOne(p, &s, Command::None(), ref);
+  EXPECT_EQ(s.mode, PlayMode::kGoalKickR);
+  ExpectVec(s.ball.pos, 47.0, 9.16);
+  ExpectVec(s.players[0].pos, 39.7641, 15.2382, 1e-4);
+  StepOne(p, &s, Command::None(), ref);
+  ExpectVec(s.players[0].pos, 35.7, 15.2382, 1e-4);
+}
+
+TEST(StepTest, FailedKickBlocksDashAndSetsFault) {
+  const Params p = Quiet();
+  WorldState s = OnePlayer(p, {0, 0}, 0, {1.2, 0}, {0, 0});
+  StepOne(p, &s, Command::Kick(100, 0));
+  EXPECT_EQ(s.players[0].state_bits, kStand | kKick | kKickFault);
+  ExpectVec(s.ball.pos, 1.2, 0);
+  EXPECT_EQ(s.players[0].counts.kick, 1);
+}
+
+TEST(StepTest, SimultaneousKicksAddUpBeforeTheClamp) {
+  const Params p = Quiet();
+  WorldState s = MakeWorld(p, 3);
+  s.AddPlayer(p, Side::kLeft, 1, {-0.5, 0}, 0);
+  s.AddPlayer(p, Side::kLeft, 2, {0, -0.5}, Deg2Rad(90));
+  s.ball.pos = {0, 0};
+  const Command both[] = {Command::Kick(100, 0), Command::Kick(100, 0)};
+  const StepEvents ev = Step(p, &s, both, kExact);
+  EXPECT_EQ(ev.kicks, 2);
+  EXPECT_NEAR(ev.ball_vel_after_accel.R(), p.ball_accel_max, 1e-12);
+}
+
+TEST(StepTest, AcceleratedSpeedIsClampedButCoastingIsNot) {
+  const Params p = Quiet();
+  WorldState s = OnePlayer(p, {0, 0}, 0, {20, 0}, {3.5, 0});
+  StepOne(p, &s, Command::None());
+  ExpectVec(s.ball.vel, 3.5 * 0.94, 0);
+}
+
+TEST(StepTest, PostBounceIsElastic) {
+  const Params p = Quiet();
+  WorldState s = OnePlayer(p, {0, 30}, 0, {50.0, 7.07}, {1.5, 0});
+  for (int i = 0; i < 3; ++i) StepOne(p, &s, Command::None());
+  EXPECT_LT(s.ball.vel.x, 0.0);  // bounced back off the (52.44, 7.07) post
+}
+
+// ---- Determinism ------------------------------------------------------------------------
+
+std::vector<Command> RandomCommands(Rng* rng, const WorldState& s) {
+  std::vector<Command> c(s.num_players);
+  for (int i = 0; i < s.num_players; ++i) {
+    const double u = rng->Uniform01();
+    if (u < 0.4) {
+      c[i] = Command::Dash(rng->Uniform(0, 100), rng->Uniform(-180, 180));
+    } else if (u < 0.6) {
+      c[i] = Command::Turn(rng->Uniform(-180, 180));
+    } else if (u < 0.9) {
+      c[i] = Command::Kick(rng->Uniform(-100, 100), rng->Uniform(-180, 180));
+    }
+  }
+  return c;
+}
+
+uint64_t Run2v2(uint64_t seed, int cycles) {
+  const Params p;
+  WorldState s = Make2v2World(p, seed);
+  Rng policy(seed, 7);
+  for (int t = 0; t < cycles; ++t) {
+    const std::vector<Command> c = RandomCommands(&policy, s);
+    Step(p, &s, c);
+  }
+  return StateHash(s);
+}
+
+TEST(StepDeterminismTest, GoldenHashOf2v2After1000NoisyCycles) {
+  // Changes to this number mean the simulation changed: physics, noise mapping or RNG. Update
+  // it only together with a note on why the trajectories legitimately changed.
+  EXPECT_EQ(Run2v2(20261212, 1000), 0x766ee7431e31671eULL) << std::hex << Run2v2(20261212, 1000);
+}
+
+TEST(StepDeterminismTest, SameSeedSameTrajectoryDifferentSeedDifferent) {
+  EXPECT_EQ(Run2v2(5, 300), Run2v2(5, 300));
+  EXPECT_NE(Run2v2(5, 300), Run2v2(6, 300));
+}
+
+TEST(StepDeterminismTest, CopiesSteppedInLockstepStayEqual) {
+  const Params p;
+  WorldState a = Make2v2World(p, 11);
+  Rng policy(11, 7);
+  for (int t = 0; t < 200; ++t) Step(p, &a, RandomCommands(&policy, a));
+  WorldState b = a;  // the clone
+  ASSERT_TRUE(a == b);
+  for (int t = 0; t < 500; ++t) {
+    const std::vector<Command> c = RandomCommands(&policy, a);
+    Step(p, &a, c);
+    Step(p, &b, c);
+    ASSERT_TRUE(a == b) << "cycle " << t;
+    ASSERT_EQ(StateHash(a), StateHash(b));
+  }
+}
+
+}  // namespace
+}  // namespace stormer::sim
