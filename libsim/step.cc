@@ -33,13 +33,22 @@ double KickRand(const Params& p, const Player& pl) {
   return r;
 }
 
-// A polar noise vector with radius ~ U[0, max_r] and a uniform direction.
+// The server's polar noise: radius ~ U[0, |max_r|] and, independently, a uniform direction
+// (a negative max_r, from a negative kick power, gives the same distribution). For a point q
+// uniform in the unit disc, |q|^2 ~ U[0, 1] and q/|q| is uniform and independent of |q|, so
+// |max_r|*|q|^2 * q/|q| = |max_r|*|q|*q has exactly that distribution, from two uniforms and
+// one square root. Like the server, a range below 1e-10 draws nothing.
 Vec2 PolarNoise(Rng* rng, double max_r) {
-  const double r = (max_r >= 0.0) ? rng->Uniform(0.0, max_r) : -rng->Uniform(0.0, -max_r);
-  if (r == 0.0) return {};
-  double c, s;
-  rng->UnitCircle(&c, &s);
-  return {r * c, r * s};
+  const double m = std::fabs(max_r);
+  if (m < 1e-10) return {};
+  for (;;) {
+    const double x = 2.0 * rng->Uniform01() - 1.0;
+    const double y = 2.0 * rng->Uniform01() - 1.0;
+    const double r2 = x * x + y * y;
+    if (r2 >= 1.0) continue;
+    const double k = m * std::sqrt(r2);
+    return {k * x, k * y};
+  }
 }
 
 // Pending dash of one player, stored at intake and applied at step start (PHYSICS.md §6).
@@ -249,6 +258,28 @@ void ApplyDash(const Params& p, const StepOptions& opt, WorldState* s, int i,
     if (!leg.active) return 0.0;
     return leg.power >= 0.0 ? leg.power * 0.5 : -leg.power;
   };
+  const double slowness = (pl.pos.y < 0.0) ? (pl.side == Side::kLeft
+                                                  ? p.slowness_on_top_for_left_team
+                                                  : p.slowness_on_top_for_right_team)
+                                           : 1.0;
+  const Vec2 body_u = pl.BodyUnit();
+
+  // Fast path, the common plain forward-power dash with enough stamina: both legs cost P/2
+  // and push the same, so the push is one leg's and there is no rotation.
+  if (d.left.active && d.right.active && d.left.power == d.right.power &&
+      d.left.dir == d.right.dir && d.left.power >= 0.0) {
+    const double power = d.left.power;
+    if (power < 1e-5) return;
+    if (power <= pl.stamina + pl.type.extra_stamina) {
+      const double mag =
+          std::fabs(pl.effort * power * DirRate(p, d.left.dir) * pl.type.dash_power_rate) /
+          slowness;
+      pl.accel += LegDirection(body_u, pl.body, d.left.dir) * mag;
+      pl.stamina = std::max(0.0, pl.stamina - power);
+      return;
+    }
+  }
+
   const double c_l = cost(d.left);
   const double c_r = cost(d.right);
   double total = c_l + c_r;
@@ -258,11 +289,6 @@ void ApplyDash(const Params& p, const StepOptions& opt, WorldState* s, int i,
   const double c_l2 = total * c_l / (c_l + c_r);
   const double c_r2 = (c_r > 0.0) ? total * c_r / (c_l2 + c_r) : 0.0;
 
-  const double slowness = (pl.pos.y < 0.0)
-                              ? (pl.side == Side::kLeft ? p.slowness_on_top_for_left_team
-                                                        : p.slowness_on_top_for_right_team)
-                              : 1.0;
-  const Vec2 body_u = pl.BodyUnit();
   auto leg_accel = [&](const PendingLeg& leg, double c, Vec2 dir_u) -> Vec2 {
     if (!leg.active) return {};
     double power = leg.power >= 0.0 ? 2.0 * c : -c;
