@@ -7,6 +7,7 @@
 // "(dash (l 100 0) (r 50 0))", "(turn 30)(turn_neck 10)").
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -50,7 +51,8 @@ struct Command {
 /// Parses the server's text syntax; nullopt with *error set for anything else.
 std::optional<Command> ParseCommand(std::string_view text, std::string* error);
 
-/// The server text of a command (round-trips through ParseCommand).
+/// The server text of a command (round-trips through ParseCommand). Two commands have no text
+/// form: None() formats as "" and a dash with no active leg as "(dash)"; neither parses.
 std::string FormatCommand(const Command& command);
 
 }  // namespace stormer::sim

@@ -98,7 +98,7 @@ void ApplyConf(std::string_view text, std::string_view filename, Params* params)
 /// unreadable file throws ParamsError naming it.
 void ApplyConfFile(const std::string& path, Params* params);
 
-/// The names of the shipped presets (files data/params/<name>.conf): "v19", "paper".
+/// The names of the shipped presets: the files DataDir()/params/*.conf, sorted ("paper", "v19").
 std::vector<std::string> PresetNames();
 
 /// Loads a preset by name from the data directory, or a conf file when `name_or_path`
@@ -108,11 +108,13 @@ Params LoadPreset(const std::string& name_or_path);
 /// Every parameter as conf-file text, one `server::name = value` line each.
 std::string ParamsToConf(const Params& params);
 
-/// A stable 64-bit FNV-1a hash of every parameter's name and exact value; equal Params have
-/// equal hashes on every platform. Stored in net files to tie a net to its physics.
+/// A stable 64-bit hash of every parameter: FNV-1a over "name=value\n" in ParamTable() order,
+/// values as GetParam prints them (reals with 17 significant digits). Equal Params have equal
+/// hashes on every platform. Stored in net files to tie a net to its physics.
 uint64_t ParamsHash(const Params& params);
 
-/// The data directory: $STORMER_DATA_DIR if set, else the repository's data/ folder.
+/// The data directory: $STORMER_DATA_DIR if set and non-empty, else the repository's data/
+/// folder (fixed at build time).
 std::string DataDir();
 
 }  // namespace stormer::sim

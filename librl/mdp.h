@@ -1,0 +1,111 @@
+// The Mdp concept: an episodic, cost-minimising stochastic shortest-path problem with a
+// noise-free model, as the moves of METHODS.md section 1.1 are (terminal sets S+ and S-, a
+// constant step cost, a step limit, a model successor M(s, a) for one-step lookahead and a noisy
+// real transition). librl's algorithms are templates over a type satisfying this concept, so the
+// hot path (hundreds of model successors per decision) is free of virtual calls and type erasure.
+//
+// Required members of an MDP type M (all const: an MDP object is immutable while in use):
+//   using State = ...;                      copyable, default-constructible value type.
+//   State Reset(uint64_t seed) const;        sample a start state; a pure function of seed.
+//   int NumActions() const;                  actions are 0 .. NumActions()-1, all always legal.
+//   void Successor(const State& s, int a, State* out) const;
+//                                            the noise-free model M(s, a); pure.
+//   void Step(const State& s, int a, Rng* rng, State* out) const;
+//                                            the real (noisy) transition. All its randomness must
+//                                            come from *rng* (an MDP whose state carries its own
+//                                            generator should reseed it from rng), so that the
+//                                            result is a pure function of (s, a, rng state).
+//   Terminal Classify(const State& s) const; kSuccess (s in S+), kFailure (s in S-) or kNone.
+//   double StepCost() const;                 c_step, the cost of a transition into a
+//                                            non-terminal state (METHODS.md 1.1).
+//   int MaxSteps() const;                    t_max: episodes are cut after this many steps.
+//   int NumFeatures() const;                 length of the feature vector.
+//   void Features(const State& s, double* out) const;
+//                                            writes NumFeatures() raw features of s (scaling
+//                                            belongs to the net's input scaling). Lookahead asks
+//                                            only for non-terminal states; fitted value iteration
+//                                            also for sampled terminal states (see FviSettings).
+// Optional members (detected at compile time), for MDPs with several value nets:
+//   int NumNets() const;                     number of value nets (default 1).
+//   int NetIndex(const State& s) const;      which net values s, in [0, NumNets()) (default 0),
+//                                            e.g. the kick's K4 encoding: one net per sector.
+//
+// Costs: a transition into S+ costs 0, into S- costs 1, otherwise StepCost(); J = 0 on S+ and 1
+// on S- are fixed and never learned. (See LookaheadSettings for the Brainstormers-code variant
+// that also charges c_step on terminal transitions.)
+//
+// Concurrency contract: Successor, Step, Classify, Features and NetIndex are called concurrently
+// from several OpenMP threads, each with its own output object and Rng. They must therefore not
+// modify shared state (no mutable caches without synchronisation, no global RNG).
+#pragma once
+
+#include <concepts>
+#include <cstdint>
+
+#include "librl/rng.h"
+
+namespace stormer::rl {
+
+// Terminal classification of a state.
+enum class Terminal : uint8_t {
+  kNone = 0,     // Not terminal.
+  kSuccess = 1,  // In S+ (goal reached).
+  kFailure = 2,  // In S- (failure).
+};
+
+// Fixed values of the terminal sets (METHODS.md 1.1): J = 0 on S+, J = 1 on S-.
+inline constexpr double kSuccessValue = 0.0;
+inline constexpr double kFailureValue = 1.0;
+
+// Name of a Terminal value ("none", "success", "failure").
+constexpr const char* TerminalName(Terminal t) {
+  return t == Terminal::kSuccess ? "success" : (t == Terminal::kFailure ? "failure" : "none");
+}
+
+// See the file comment for the meaning of each member.
+template <typename M>
+concept Mdp = std::copyable<typename M::State> && std::default_initializable<typename M::State> &&
+    requires(const M& mdp, const typename M::State& s, typename M::State* out, Rng* rng,
+             double* features, uint64_t seed, int action) {
+  { mdp.Reset(seed) } -> std::same_as<typename M::State>;
+  { mdp.NumActions() } -> std::convertible_to<int>;
+  { mdp.Successor(s, action, out) } -> std::same_as<void>;
+  { mdp.Step(s, action, rng, out) } -> std::same_as<void>;
+  { mdp.Classify(s) } -> std::same_as<Terminal>;
+  { mdp.StepCost() } -> std::convertible_to<double>;
+  { mdp.MaxSteps() } -> std::convertible_to<int>;
+  { mdp.NumFeatures() } -> std::convertible_to<int>;
+  { mdp.Features(s, features) } -> std::same_as<void>;
+};
+
+// An Mdp that selects among several value nets by state.
+template <typename M>
+concept MultiNetMdp = Mdp<M> && requires(const M& mdp, const typename M::State& s) {
+  { mdp.NumNets() } -> std::convertible_to<int>;
+  { mdp.NetIndex(s) } -> std::convertible_to<int>;
+};
+
+// Number of value nets of *mdp* (1 unless it is a MultiNetMdp).
+template <Mdp M>
+int NumNetsOf(const M& mdp) {
+  if constexpr (MultiNetMdp<M>) {
+    return mdp.NumNets();
+  } else {
+    (void)mdp;
+    return 1;
+  }
+}
+
+// Index of the net that values *s* (0 unless *mdp* is a MultiNetMdp).
+template <Mdp M>
+int NetIndexOf(const M& mdp, const typename M::State& s) {
+  if constexpr (MultiNetMdp<M>) {
+    return mdp.NetIndex(s);
+  } else {
+    (void)mdp;
+    (void)s;
+    return 0;
+  }
+}
+
+}  // namespace stormer::rl
