@@ -52,13 +52,13 @@ Vec2 ClearedPosition(Vec2 ball, Vec2 pos, double r, bool indirect, bool ball_at_
   }
   // Slide along the clearing circle back onto the outer margin.
   if (std::fabs(q.x) > kMaxX) {
-    const double theta = std::acos((kMaxX - std::fabs(ball.x)) / r);
+    const double theta = std::acos(std::fmin(1.0, (kMaxX - std::fabs(ball.x)) / r));
     const double dy = std::fabs(r * std::sin(theta));
     q.x = q.x < 0.0 ? -kMaxX : kMaxX;
     q.y = ball.y + (q.y < ball.y ? -dy - 1e-5 : dy + 1e-5);
   }
   if (std::fabs(q.y) > kMaxY) {
-    const double theta = std::acos((kMaxY - std::fabs(ball.y)) / r);
+    const double theta = std::acos(std::fmin(1.0, (kMaxY - std::fabs(ball.y)) / r));
     const double dx = std::fabs(r * std::sin(theta));
     q.x = ball.x + (q.x < ball.x ? -dx - 1e-5 : dx + 1e-5);
     q.y = q.y < 0.0 ? -kMaxY : kMaxY;
@@ -114,11 +114,14 @@ void PlaceBall(WorldState* s, Vec2 pos) {
   s->referee.holder = -1;
 }
 
+// A drop ball: the ball placed (clamped onto the pitch), everybody cleared from it, and play on
+// at once (the server's awardDropBall changes to drop_ball and straight on to play_on).
 void DropBall(const Params& p, WorldState* s, Vec2 pos) {
   pos.x = std::fmax(-kPitchHalfLength, std::fmin(kPitchHalfLength, pos.x));
   pos.y = std::fmax(-kPitchHalfWidth, std::fmin(kPitchHalfWidth, pos.y));
   PlaceBall(s, pos);
   ChangeMode(p, s, PlayMode::kDropBall);
+  ChangeMode(p, s, PlayMode::kPlayOn);
 }
 
 // Kick-off after a goal (PHYSICS.md §11): ball to the centre, clearing, then placement of
@@ -282,10 +285,6 @@ void FreeKickReferee(const Params& p, WorldState* s) {
   if (m == PlayMode::kAfterGoalL || m == PlayMode::kAfterGoalR) {
     ClearPlayersFromBall(p, s, m == PlayMode::kAfterGoalL ? Side::kLeft : Side::kRight,
                          kCentreCircleRadius);
-    return;
-  }
-  if (m == PlayMode::kDropBall) {
-    ChangeMode(p, s, PlayMode::kPlayOn);
     return;
   }
   const PlayMode per_cycle[] = {PlayMode::kKickOffL, PlayMode::kKickInL, PlayMode::kFreeKickL,

@@ -14,19 +14,29 @@ WorldState Make1v0World(const Params& params, uint64_t seed) {
 }
 
 WorldState Make2v2World(const Params& params, uint64_t seed) {
-  WorldState s = MakeWorld(params, seed);
   Rng draw(seed, 0x2B2);
-  const Vec2 a1{draw.Uniform(20.0, 30.0), draw.Uniform(-10.0, 10.0)};
-  const double body = draw.Uniform(-kPi / 4, kPi / 4);
-  s.AddPlayer(params, Side::kLeft, 1, a1, body);
-  s.AddPlayer(params, Side::kLeft, 2, a1 + Vec2{draw.Uniform(-5.0, 5.0), draw.Uniform(5.0, 12.0)},
-              body);
-  s.AddPlayer(params, Side::kRight, 1, {draw.Uniform(36.0, 44.0), draw.Uniform(-6.0, 6.0)}, kPi);
-  s.AddPlayer(params, Side::kRight, 2, {draw.Uniform(40.0, 48.0), draw.Uniform(-6.0, 6.0)}, kPi);
-  s.ball.pos = a1 + Vec2::Polar(0.6, body);
-  s.referee.prev_ball_pos = s.ball.pos;
-  s.referee.stuck_ref = s.ball.pos;
-  return s;
+  for (;;) {
+    WorldState s = MakeWorld(params, seed);
+    const Vec2 a1{draw.Uniform(20.0, 30.0), draw.Uniform(-10.0, 10.0)};
+    const double body = draw.Uniform(-kPi / 4, kPi / 4);
+    s.AddPlayer(params, Side::kLeft, 1, a1, body);
+    s.AddPlayer(params, Side::kLeft, 2, a1 + Vec2{draw.Uniform(-5.0, 5.0), draw.Uniform(5.0, 12.0)},
+                body);
+    s.AddPlayer(params, Side::kRight, 1, {draw.Uniform(36.0, 44.0), draw.Uniform(-6.0, 6.0)}, kPi);
+    s.AddPlayer(params, Side::kRight, 2, {draw.Uniform(40.0, 48.0), draw.Uniform(-6.0, 6.0)}, kPi);
+    s.ball.pos = a1 + Vec2::Polar(0.6, body);
+    s.referee.prev_ball_pos = s.ball.pos;
+    s.referee.stuck_ref = s.ball.pos;
+    // Redraw until every two players are at least 2 m apart and only attacker 1 is near the ball.
+    bool ok = true;
+    for (int i = 0; i < s.num_players && ok; ++i) {
+      if (i > 0 && (s.players[i].pos - s.ball.pos).R() < 2.0) ok = false;
+      for (int j = i + 1; j < s.num_players && ok; ++j) {
+        if ((s.players[i].pos - s.players[j].pos).R() < 2.0) ok = false;
+      }
+    }
+    if (ok) return s;
+  }
 }
 
 Command ChaseBallCommand(const Params& params, const WorldState& s, int i) {

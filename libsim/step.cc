@@ -258,10 +258,10 @@ void ApplyDash(const Params& p, const StepOptions& opt, WorldState* s, int i,
     if (!leg.active) return 0.0;
     return leg.power >= 0.0 ? leg.power * 0.5 : -leg.power;
   };
-  const double slowness = (pl.pos.y < 0.0) ? (pl.side == Side::kLeft
-                                                  ? p.slowness_on_top_for_left_team
-                                                  : p.slowness_on_top_for_right_team)
-                                           : 1.0;
+  const double slowness = (pl.pos.y < 0.0)
+                              ? (pl.side == Side::kLeft ? p.slowness_on_top_for_left_team
+                                                        : p.slowness_on_top_for_right_team)
+                              : 1.0;
   const Vec2 body_u = pl.BodyUnit();
 
   // Fast path, the common plain forward-power dash with enough stamina: both legs cost P/2

@@ -2,6 +2,7 @@
 #include "libsim/world_state.h"
 
 #include <cstring>
+#include <stdexcept>
 
 namespace stormer::sim {
 namespace {
@@ -60,6 +61,7 @@ WorldState& WorldState::operator=(const WorldState& o) {
 }
 
 int WorldState::AddPlayer(const Params& params, Side side, int unum, Vec2 pos, double body_rad) {
+  if (num_players >= kMaxPlayers) throw std::length_error("WorldState::AddPlayer: 22 players");
   Player& p = players[num_players];
   p = Player{};
   p.side = side;
@@ -123,6 +125,7 @@ void ResetStamina(const Params& params, Player* player) {
 }
 
 uint64_t StateHash(const WorldState& s) {
+  // Everything operator== compares, so that states that evolve differently hash differently.
   Hasher h;
   h.Add(s.ball.pos);
   h.Add(s.ball.vel);
@@ -132,18 +135,29 @@ uint64_t StateHash(const WorldState& s) {
     const Player& p = s.players[i];
     h.Add(static_cast<int>(p.side));
     h.Add(p.unum);
+    h.Add(p.goalie);
+    h.Add(p.type_id);
+    const PlayerType& t = p.type;
+    for (double v : {t.player_speed_max, t.stamina_inc_max, t.player_decay, t.inertia_moment,
+                     t.dash_power_rate, t.player_size, t.kickable_margin, t.kick_rand,
+                     t.extra_stamina, t.effort_max, t.effort_min, t.kick_power_rate,
+                     t.foul_detect_probability, t.catchable_area_l_stretch}) {
+      h.Add(v);
+    }
     h.Add(p.pos);
     h.Add(p.vel);
     h.Add(p.accel);
     h.Add(p.body);
     h.Add(p.body_pending);
     h.Add(p.neck);
+    h.Add(p.neck_pending);
     h.Add(p.stamina);
     h.Add(p.effort);
     h.Add(p.recovery);
     h.Add(p.capacity);
     h.Add(p.tackle_cycles_left);
     h.Add(p.catch_ban_left);
+    h.Add(p.goalie_moves);
     h.Add(p.state_bits);
   }
   h.Add(s.time);
@@ -156,6 +170,8 @@ uint64_t StateHash(const WorldState& s) {
   h.Add(s.referee.restart_cycles);
   h.Add(s.referee.last_toucher);
   h.Add(s.referee.holder);
+  h.Add(s.referee.stuck_ref);
+  h.Add(s.referee.stuck_cycles);
   h.Add(s.wind);
   h.Add(s.wind_rand);
   for (int i = 0; i < 4; ++i) h.Add(s.rng.state()[i]);

@@ -125,7 +125,8 @@ struct WorldState {
   WorldState(const WorldState& o) { *this = o; }
   WorldState& operator=(const WorldState& o);
 
-  /// Appends a player of type 0 (defaults from params) and returns its index.
+  /// Appends a player of type 0 (defaults from params) and returns its index. Throws
+  /// std::length_error beyond kMaxPlayers.
   int AddPlayer(const Params& params, Side side, int unum, Vec2 pos, double body_rad = 0.0);
 
   /// Bit-exact equality of everything that influences the future.

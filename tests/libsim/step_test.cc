@@ -319,7 +319,7 @@ uint64_t Run2v2(uint64_t seed, int cycles) {
 TEST(StepDeterminismTest, GoldenHashOf2v2After1000NoisyCycles) {
   // Changes to this number mean the simulation changed: physics, noise mapping or RNG. Update
   // it only together with a note on why the trajectories legitimately changed.
-  EXPECT_EQ(Run2v2(20261212, 1000), 0xc676a047af07af42ULL) << std::hex << Run2v2(20261212, 1000);
+  EXPECT_EQ(Run2v2(20261212, 1000), 0x8d58437bd8c8c8cbULL) << std::hex << Run2v2(20261212, 1000);
 }
 
 TEST(StepDeterminismTest, SameSeedSameTrajectoryDifferentSeedDifferent) {
