@@ -7,5 +7,6 @@ function(stormer_app name src)
 endfunction()
 
 stormer_app(trace-check trace_check.cc stormer_trace)
-stormer_app(benchmark benchmark.cc stormer_sim_bench nlohmann_json::nlohmann_json)
+stormer_app(benchmark benchmark.cc stormer_sim_bench stormer_skill_kick nlohmann_json::nlohmann_json)
 stormer_app(demo demo.cc stormer_sim)
+stormer_app(train-kick train_kick.cc stormer_skill_kick)

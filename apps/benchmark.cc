@@ -1,58 +1,151 @@
-// benchmark: prints measured figures. `--sim` times the simulator (cycles per second for one
-// player and the ball, a noisy 2v2 world on one thread, and a batch of 2v2 worlds on all
-// cores). With --json it prints one JSON array of rows, one per measurement.
+// benchmark: prints measured figures.
+// - `--sim` times the simulator (cycles per second for one player and the ball, a noisy 2v2
+//   world on one thread, and a batch of 2v2 worlds on all cores); the default task.
+// - `--skill kick` evaluates the shipped kick nets (data/nets/kick-<speed>-<preset>.net) and the
+//   hand-coded baseline on the held-out benchmark starts (skills/kick/kick_bench.h), per speed
+//   class and preset; `--classes 2.5,3.0 --presets v19` subsets.
+// With --json it prints one JSON array of rows (sim rows first, then skill rows).
+// Exit codes: 0 ok, 2 bad input (flags, preset, a missing or mismatched net file), 1 other.
+#include <omp.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
 
+#include "librl/binary_io.h"
 #include "libsim/bench/sim_bench.h"
 #include "libsim/params.h"
+#include "skills/kick/kick_bench.h"
+#include "skills/kick/kick_trainer.h"
+
+namespace {
+
+std::vector<std::string> SplitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) items.push_back(item);
+  }
+  return items;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"stormer benchmark: simulator throughput (and, as they come, learned skills)"};
+  namespace skills = stormer::skills;
+  CLI::App app{"stormer benchmark: simulator throughput and learned skills"};
   bool sim = false;
   bool json = false;
   std::string preset = "v19";
+  std::string skill;
+  std::string classes = "1.0,2.0,2.5,3.0";
+  std::string presets = "v19,paper";
   stormer::sim::SimBenchSettings settings;
-  app.add_flag("--sim", sim, "measure simulator cycles per second");
+  skills::KickBenchSettings kick;
+  app.add_flag("--sim", sim, "measure simulator cycles per second (default task)");
+  app.add_option("--skill", skill, "evaluate a learned skill: kick")
+      ->check(CLI::IsMember({"kick"}));
   app.add_flag("--json", json, "print one JSON array of result rows");
-  app.add_option("--preset", preset, "parameter preset name or conf file")->capture_default_str();
-  app.add_option("--seconds", settings.seconds, "wall time per measurement (s)")
+  app.add_option("--preset", preset, "--sim: parameter preset name or conf file")
+      ->capture_default_str();
+  app.add_option("--seconds", settings.seconds, "--sim: wall time per measurement (s)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--threads", settings.threads, "OpenMP threads for the batch (0 = all cores)")
+  app.add_option("--threads", settings.threads, "OpenMP threads (0 = all cores)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  app.add_option("--batch-worlds", settings.batch_worlds, "worlds in the batch measurement")
+  app.add_option("--batch-worlds", settings.batch_worlds, "--sim: worlds in the batch measurement")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
-  if (!sim) sim = true;  // the simulator benchmark is the default task
-
-  stormer::sim::Params params;
+  app.add_option("--classes", classes, "--skill kick: speed classes (1.0,2.0,2.5,3.0 or 0..3)")
+      ->capture_default_str();
+  app.add_option("--presets", presets, "--skill kick: presets (names or conf files)")
+      ->capture_default_str();
+  app.add_option("--episodes", kick.episodes, "--skill kick: held-out starts per class")
+      ->capture_default_str();
+  app.add_option("--nets-dir", kick.nets_dir, "--skill kick: net directory (default data/nets)");
+  app.add_flag("--allow-missing", kick.allow_missing,
+               "--skill kick: skip the learned row of a missing net instead of failing");
   try {
-    params = stormer::sim::LoadPreset(preset);
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  if (!sim && skill.empty()) sim = true;  // the simulator benchmark is the default task
+  if (settings.threads > 0) omp_set_num_threads(settings.threads);
+
+  if (!skill.empty()) {
+    kick.classes.clear();
+    for (const std::string& c : SplitList(classes)) {
+      const std::optional<int> index = skills::ParseKickSpeedClass(c);
+      if (!index) {
+        std::fprintf(stderr,
+                     "benchmark: --classes: '%s' is not a speed class (1.0, 2.0, 2.5, 3.0 or "
+                     "0..3)\n",
+                     c.c_str());
+        return 2;
+      }
+      kick.classes.push_back(*index);
+    }
+    kick.presets = SplitList(presets);
+  }
+
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  try {
+    if (sim) {
+      const stormer::sim::Params params = stormer::sim::LoadPreset(preset);
+      if (!json) {
+        std::printf("benchmark --sim: preset %s, %.2f s per measurement, batch of %d worlds\n",
+                    preset.c_str(), settings.seconds, settings.batch_worlds);
+        std::printf("%-16s %8s %14s %16s\n", "task", "threads", "cycles", "cycles/s");
+      }
+      for (const stormer::sim::SimBenchRow& r : stormer::sim::RunSimBenchmarks(params, settings)) {
+        if (json) {
+          rows.push_back({{"task", r.task},
+                          {"threads", r.threads},
+                          {"cycles", r.cycles},
+                          {"seconds", r.seconds},
+                          {"cycles_per_s", r.cycles_per_s}});
+        } else {
+          std::printf("%-16s %8d %14.0f %16.4g\n", r.task.c_str(), r.threads, r.cycles,
+                      r.cycles_per_s);
+        }
+      }
+      if (!json && !skill.empty()) std::printf("\n");
+    }
+    if (!skill.empty()) {
+      const skills::KickBenchReport report = skills::RunKickBenchmark(kick);
+      for (const std::string& note : report.notes)
+        std::fprintf(stderr, "benchmark: %s\n", note.c_str());
+      if (json) {
+        for (const skills::KickBenchRow& r : report.rows) {
+          rows.push_back(nlohmann::ordered_json::parse(skills::KickBenchRowJson(r)));
+        }
+      } else {
+        std::printf(
+            "benchmark --skill kick: %d held-out starts per class (set 1), greedy "
+            "policies, noisy simulator\n%s",
+            kick.episodes, skills::KickBenchTable(report.rows).c_str());
+      }
+    }
   } catch (const stormer::sim::ParamsError& e) {
     std::fprintf(stderr, "benchmark: %s\n", e.what());
     return 2;
-  }
-  nlohmann::json rows = nlohmann::json::array();
-  if (!json) {
-    std::printf("benchmark --sim: preset %s, %.2f s per measurement, batch of %d worlds\n",
-                preset.c_str(), settings.seconds, settings.batch_worlds);
-    std::printf("%-16s %8s %14s %16s\n", "task", "threads", "cycles", "cycles/s");
-  }
-  for (const stormer::sim::SimBenchRow& r : stormer::sim::RunSimBenchmarks(params, settings)) {
-    if (json) {
-      rows.push_back({{"task", r.task},
-                      {"threads", r.threads},
-                      {"cycles", r.cycles},
-                      {"seconds", r.seconds},
-                      {"cycles_per_s", r.cycles_per_s}});
-    } else {
-      std::printf("%-16s %8d %14.0f %16.4g\n", r.task.c_str(), r.threads, r.cycles, r.cycles_per_s);
-    }
+  } catch (const stormer::rl::FileError& e) {
+    std::fprintf(stderr, "benchmark: %s\n", e.what());
+    return 2;
+  } catch (const skills::KickBenchError& e) {
+    std::fprintf(stderr, "benchmark: %s\n", e.what());
+    return 2;
   }
   if (json) std::cout << rows.dump(1) << "\n";
   return 0;

@@ -114,7 +114,9 @@ EpisodeResult RunGreedyEpisode(const M& mdp, const std::vector<Net>& nets,
     std::swap(s, next);
     ++result.steps;
     result.outcome = mdp.Classify(s);
-    result.cost += BackedUpCost(result.outcome, 0.0, mdp.StepCost(), LookaheadSettings{});
+    result.cost += BackedUpCost(
+        result.outcome, result.outcome == Terminal::kFailure ? kFailureValue : kSuccessValue,
+        mdp.StepCost(), LookaheadSettings{});
   }
   return result;
 }

@@ -14,6 +14,7 @@
 #include <omp.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cassert>
 #include <cstdint>
 #include <limits>
@@ -58,13 +59,9 @@ inline constexpr uint64_t kLookaheadSampleStream = 0x4C4F4F4B;  // "LOOK"
 // (ignored for terminal successors), with step cost *step_cost*.
 inline double BackedUpCost(Terminal terminal, double value, double step_cost,
                            const LookaheadSettings& settings) {
-  switch (terminal) {
-    case Terminal::kSuccess:
-      return kSuccessValue + (settings.charge_step_on_terminal ? step_cost : 0.0);
-    case Terminal::kFailure:
-      return kFailureValue + (settings.charge_step_on_terminal ? step_cost : 0.0);
-    case Terminal::kNone:
-      break;
+  // For a terminal successor, *value* is its terminal cost (TerminalCostOf).
+  if (terminal != Terminal::kNone) {
+    return value + (settings.charge_step_on_terminal ? step_cost : 0.0);
   }
   return step_cost + value;
 }
@@ -122,8 +119,10 @@ class Lookahead {
       if (terminal_[c] == Terminal::kNone) {
         net_index_[c] = NetIndexOf(*mdp_, out);
         mdp_->Features(out, features_.col(c).data());
+        bound_[c] = ValueBoundOf(*mdp_, out);
       } else {
         net_index_[c] = -1;
+        value_[c] = TerminalCostOf(*mdp_, out, terminal_[c]);
       }
     }
     model_calls_ += candidates;
@@ -138,7 +137,7 @@ class Lookahead {
       }
       if (m == 0) continue;
       nets[n].Forward(gathered_.leftCols(m), outputs_.leftCols(m), &ws_);
-      for (int i = 0; i < m; ++i) value_[slot_[i]] = outputs_(0, i);
+      for (int i = 0; i < m; ++i) value_[slot_[i]] = std::min(outputs_(0, i), bound_[slot_[i]]);
     }
     // q values and the serial argmin (strict <: lowest index wins ties).
     const double step_cost = mdp_->StepCost();
@@ -161,19 +160,15 @@ class Lookahead {
     return best_action_;
   }
 
-  // J(s): 0 on S+, 1 on S-, otherwise the output of the net selected by NetIndexOf.
+  // J(s): the terminal cost on S+ / S- (0 / 1 unless the MDP prices them), otherwise the output
+  // of the net selected by NetIndexOf.
   double Value(const std::vector<Net>& nets, const State& s) {
-    switch (mdp_->Classify(s)) {
-      case Terminal::kSuccess:
-        return kSuccessValue;
-      case Terminal::kFailure:
-        return kFailureValue;
-      case Terminal::kNone:
-        break;
-    }
+    const Terminal terminal = mdp_->Classify(s);
+    if (terminal != Terminal::kNone) return TerminalCostOf(*mdp_, s, terminal);
     Reserve(mdp_->NumActions(), 1, static_cast<int>(nets.size()));
     mdp_->Features(s, features_.col(0).data());
-    return nets[NetIndexOf(*mdp_, s)].Value(features_.col(0), &ws_);
+    return std::min(nets[NetIndexOf(*mdp_, s)].Value(features_.col(0), &ws_),
+                    ValueBoundOf(*mdp_, s));
   }
 
   // q_a of every action from the last Evaluate.
@@ -199,6 +194,7 @@ class Lookahead {
       net_index_.resize(candidates);
       slot_.resize(candidates);
       value_.resize(candidates);
+      bound_.resize(candidates);
     }
     const int features = mdp_->NumFeatures();
     if (features_.rows() != features || features_.cols() < candidates) {
@@ -213,6 +209,7 @@ class Lookahead {
   LookaheadSettings settings_;
   std::vector<State> successors_;
   std::vector<Terminal> terminal_;
+  std::vector<double> bound_;  // ValueBoundOf for non-terminal candidates
   std::vector<int> net_index_;
   std::vector<int> slot_;
   std::vector<double> value_;

@@ -30,6 +30,18 @@
 //   int NetIndex(const State& s) const;      which net values s, in [0, NumNets()) (default 0),
 //                                            e.g. the kick's K4 encoding: one net per sector.
 //
+//   double TerminalCost(const State& s) const;
+//                                            the expected cost charged for a transition into the
+//                                            terminal state s (default 0 on S+, 1 on S-). A
+//                                            model successor classified S+ may carry the risk
+//                                            that the real, noisy transition misses it: the kick
+//                                            charges 1 - P(success under kick noise).
+//   double ValueBound(const State& s) const;
+//                                            an upper bound on J(s) for a non-terminal s that the
+//                                            MDP knows without a net (e.g. "one exact final kick
+//                                            from success"); lookahead uses min(net, bound).
+//                                            Return 1 (or more) when nothing better is known.
+//
 // Costs: a transition into S+ costs 0, into S- costs 1, otherwise StepCost(); J = 0 on S+ and 1
 // on S- are fixed and never learned. (See LookaheadSettings for the Brainstormers-code variant
 // that also charges c_step on terminal transitions.)
@@ -41,6 +53,7 @@
 
 #include <concepts>
 #include <cstdint>
+#include <limits>
 
 #include "librl/rng.h"
 
@@ -84,6 +97,43 @@ concept MultiNetMdp = Mdp<M> && requires(const M& mdp, const typename M::State& 
   { mdp.NumNets() } -> std::convertible_to<int>;
   { mdp.NetIndex(s) } -> std::convertible_to<int>;
 };
+
+// An Mdp that prices its terminal states itself (see TerminalCost above).
+template <typename M>
+concept TerminalCostMdp = Mdp<M> && requires(const M& mdp, const typename M::State& s) {
+  { mdp.TerminalCost(s) } -> std::convertible_to<double>;
+};
+
+// The cost of entering the terminal state *s* classified *terminal*: mdp.TerminalCost(s) for a
+// TerminalCostMdp, else kSuccessValue / kFailureValue.
+template <Mdp M>
+double TerminalCostOf(const M& mdp, const typename M::State& s, Terminal terminal) {
+  if constexpr (TerminalCostMdp<M>) {
+    return mdp.TerminalCost(s);
+  } else {
+    (void)mdp;
+    (void)s;
+    return terminal == Terminal::kSuccess ? kSuccessValue : kFailureValue;
+  }
+}
+
+// An Mdp that knows upper bounds on some values (see ValueBound above).
+template <typename M>
+concept ValueBoundMdp = Mdp<M> && requires(const M& mdp, const typename M::State& s) {
+  { mdp.ValueBound(s) } -> std::convertible_to<double>;
+};
+
+// The value bound of non-terminal *s*: mdp.ValueBound(s) for a ValueBoundMdp, else +infinity.
+template <Mdp M>
+double ValueBoundOf(const M& mdp, const typename M::State& s) {
+  if constexpr (ValueBoundMdp<M>) {
+    return mdp.ValueBound(s);
+  } else {
+    (void)mdp;
+    (void)s;
+    return std::numeric_limits<double>::infinity();
+  }
+}
 
 // Number of value nets of *mdp* (1 unless it is a MultiNetMdp).
 template <Mdp M>

@@ -1,0 +1,316 @@
+// The kick MDP; see kick_mdp.h.
+#include "skills/kick/kick_mdp.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <span>
+
+#include "libsim/step.h"
+
+namespace stormer::skills {
+namespace {
+
+constexpr uint64_t kResetStream = 0x4B49434B;  // "KICK"
+
+// A scratch world per thread: Step needs a WorldState, and building one per successor would
+// cost more than the step itself.
+sim::WorldState& ScratchWorld() {
+  thread_local sim::WorldState world;
+  return world;
+}
+
+}  // namespace
+
+int KickSpeedClass(double speed) {
+  for (int c = 0; c < kNumKickSpeedClasses; ++c) {
+    if (speed <= kKickSpeedClasses[c] + 1e-9) return c;
+  }
+  return kNumKickSpeedClasses - 1;
+}
+
+std::string KickTaskName(int speed_class) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "kick-%.1f", kKickSpeedClasses[speed_class]);
+  return buf;
+}
+
+sim::Command KickActionCommand(int a) {
+  if (a < kKickNumKicks) {
+    const double dir = -180.0 + 3.6 * (a / 5);
+    const double power = 20.0 * (a % 5 + 1);
+    return sim::Command::Kick(power, dir);
+  }
+  return sim::Command::Turn(-180.0 + 10.0 * (a - kKickNumKicks));
+}
+
+KickMdp::KickMdp(const sim::Params& params, const KickMdpSettings& settings)
+    : params_(params), settings_(settings) {
+  double sb = 0.0, sp = 0.0, db = 1.0, dp = 1.0;
+  const double player_decay = sim::DefaultPlayerType(params).player_decay;
+  for (int k = 0; k < 8; ++k) {
+    sb += db;
+    sp += dp;
+    speed_decay_sums_[k] = sb;
+    player_decay_sums_[k] = sp;
+    db *= params.ball_decay;
+    dp *= player_decay;
+  }
+  if (settings_.clear_cycles > 8) settings_.clear_cycles = 8;
+}
+
+KickState KickMdp::Reset(uint64_t seed) const {
+  rl::Rng rng(seed, kResetStream);
+  sim::WorldState w = sim::MakeWorld(params_, seed);
+  const double body = rng.Uniform(-sim::kPi, sim::kPi);
+  w.AddPlayer(params_, sim::Side::kLeft, 1, {0.0, 0.0}, body);
+  KickState s;
+  s.player = w.players[0];
+  const sim::PlayerType& type = s.player.type;
+  const double touch = type.player_size + params_.ball_size;
+  const double rel = rng.Uniform(settings_.body_rel_dist, settings_.lost_rel_dist);
+  const double angle = rng.Uniform(-sim::kPi, sim::kPi);
+  s.ball.pos = sim::Vec2::Polar(touch + rel * type.kickable_margin, body + angle);
+  for (;;) {
+    const sim::Vec2 v{rng.Uniform(-1.0, 1.0), rng.Uniform(-1.0, 1.0)};
+    if (v.R2() > 1.0) continue;
+    s.ball.vel = v * settings_.start_ball_speed;
+    KickState next = s;
+    next.ball.pos = s.ball.pos + s.ball.vel;
+    const double r = RelativeDistance(next);
+    if (r >= settings_.body_rel_dist && r <= settings_.lost_rel_dist) break;
+  }
+  return s;
+}
+
+double KickMdp::RelativeDistance(const State& s) const {
+  const sim::PlayerType& type = s.player.type;
+  const double d = (s.ball.pos - s.player.pos).R();
+  return (d - type.player_size - params_.ball_size) / type.kickable_margin;
+}
+
+bool KickMdp::IsSuccess(const State& s, sim::Vec2 u) const {
+  if (std::fabs(u.R() - settings_.target_speed) > settings_.speed_tolerance) return false;
+  if (std::fabs(u.Th()) > sim::Deg2Rad(settings_.angle_tolerance_deg)) return false;
+  const double clear = s.player.type.player_size + params_.ball_size + settings_.clear_margin;
+  for (int k = 0; k < settings_.clear_cycles; ++k) {
+    const sim::Vec2 b = s.ball.pos + u * speed_decay_sums_[k];
+    const sim::Vec2 p = s.player.pos + s.player.vel * player_decay_sums_[k];
+    if ((b - p).R2() <= clear * clear) return false;
+  }
+  return true;
+}
+
+void KickMdp::Transition(const State& s, const sim::Command& c, bool noise, uint64_t seed,
+                         State* out) const {
+  sim::WorldState& w = ScratchWorld();
+  w.num_players = 1;
+  w.players[0] = s.player;
+  w.ball = s.ball;
+  w.mode = sim::PlayMode::kPlayOn;
+  w.time = s.t;
+  w.referee = sim::RefereeState{};
+  w.wind = {};
+  w.wind_rand = 0.0;
+  if (noise) w.rng.Seed(seed);
+  const sim::StepEvents ev = sim::Step(params_, &w, std::span<const sim::Command>(&c, 1),
+                                       {.noise = noise, .referee = false});
+  out->ball = w.ball;
+  out->player = w.players[0];
+  out->t = s.t + 1;
+  out->kicked = ev.kicks > 0;
+  out->u = ev.ball_vel_after_accel;
+  out->success_observed = false;
+  out->success_cost = 0.0;
+  out->kick_noise = out->kicked ? KickNoiseRadius(s, c) : 0.0;
+  if (out->kicked && IsSuccess(s, out->u)) {
+    out->terminal = rl::Terminal::kSuccess;
+    out->success_observed = IsSuccess(s, out->ball.vel / params_.ball_decay);
+    if (!noise) out->success_cost = 1.0 - KickSuccessProbability(s, c);
+    return;
+  }
+  const double r = RelativeDistance(*out);
+  out->terminal = (r > settings_.lost_rel_dist || r < settings_.body_rel_dist)
+                      ? rl::Terminal::kFailure
+                      : rl::Terminal::kNone;
+}
+
+namespace {
+
+constexpr int kQuadratureAngles = 16;
+
+// cos and sin of the quadrature angles 2 pi (j + 0.5) / 16.
+struct AngleTable {
+  double c[kQuadratureAngles];
+  double s[kQuadratureAngles];
+  AngleTable() {
+    for (int j = 0; j < kQuadratureAngles; ++j) {
+      const double phi = sim::kTwoPi * (j + 0.5) / kQuadratureAngles;
+      c[j] = std::cos(phi);
+      s[j] = std::sin(phi);
+    }
+  }
+};
+
+const AngleTable& Angles() {
+  static const AngleTable table;
+  return table;
+}
+
+}  // namespace
+
+double KickMdp::ValueBound(const State& s) const {
+  if (!settings_.exact_kick_bound || s.player.type.kick_rand > 0.0) return 1.0;
+  // Only with a margin: the real state will differ from this model state by the motion noise of
+  // the step that leads here, and the final kick is then re-aimed from the real state.
+  const auto exact = ExactFinalKick(s);
+  if (!exact || exact->second > settings_.bound_power_fraction * params_.maxpower) return 1.0;
+  if (RelativeDistance(s) > settings_.bound_max_rel_dist) return 1.0;
+  if (!IsSuccess(s, sim::Vec2{settings_.target_speed, 0.0})) return 1.0;
+  return 1.0 - KickSuccessProbability(s, exact->first, 4);
+}
+
+double KickMdp::KickNoiseRadius(const State& s, const sim::Command& kick) const {
+  const sim::PlayerType& type = s.player.type;
+  if (kick.type != sim::CommandType::kKick || type.kick_rand <= 0.0) return 0.0;
+  const sim::Params& p = params_;
+  const double power = std::clamp(kick.power, p.minpower, p.maxpower);
+  const sim::Vec2 rel = s.ball.pos - s.player.pos;
+  const double d = rel.R();
+  if (d > type.player_size + p.ball_size + type.kickable_margin) return 0.0;
+  const double dir_diff = std::fabs(sim::NormalizeAngle(rel.Th() - s.player.body));
+  const double dist_ball = d - type.player_size - p.ball_size;
+  const double pos_rate = 0.5 + 0.25 * (dir_diff / sim::kPi + dist_ball / type.kickable_margin);
+  const double speed_rate = 0.5 + 0.5 * (s.ball.vel.R() / (p.ball_speed_max * p.ball_decay));
+  return std::fabs(type.kick_rand * (power / p.maxpower) * (pos_rate + speed_rate));
+}
+
+double KickMdp::KickSuccessProbability(const State& s, const sim::Command& kick, int radii) const {
+  if (kick.type != sim::CommandType::kKick || s.player.type.kick_rand <= 0.0) return 1.0;
+  const sim::Params& p = params_;
+  const sim::PlayerType& type = s.player.type;
+  if ((s.ball.pos - s.player.pos).R() > type.player_size + p.ball_size + type.kickable_margin) {
+    return 0.0;
+  }
+  const double max_rand = KickNoiseRadius(s, kick);
+  sim::WorldState& w = ScratchWorld();
+  w.num_players = 1;
+  w.players[0] = s.player;
+  w.ball = s.ball;
+  const sim::Vec2 a0 = sim::KickAccel(p, w, 0, kick.power, kick.dir);
+  const double lo = std::max(0.0, settings_.target_speed - settings_.speed_tolerance);
+  const double hi = settings_.target_speed + settings_.speed_tolerance;
+  const double tan_max = std::tan(sim::Deg2Rad(settings_.angle_tolerance_deg));
+  const AngleTable& table = Angles();
+  int hits = 0;
+  for (int i = 0; i < radii; ++i) {
+    const double r = max_rand * (i + 0.5) / radii;
+    for (int j = 0; j < kQuadratureAngles; ++j) {
+      sim::Vec2 a = a0 + sim::Vec2{r * table.c[j], r * table.s[j]};
+      const double am = a.R();
+      if (am > p.ball_accel_max) a *= p.ball_accel_max / am;
+      sim::Vec2 u = s.ball.vel + a;
+      const double um = u.R();
+      if (um > p.ball_speed_max) u *= p.ball_speed_max / um;
+      const double speed = u.R();
+      if (speed >= lo && speed <= hi && u.x > 0.0 && std::fabs(u.y) <= tan_max * u.x) ++hits;
+    }
+  }
+  return static_cast<double>(hits) / (radii * kQuadratureAngles);
+}
+
+std::optional<std::pair<sim::Command, double>> KickMdp::ExactFinalKick(const State& s) const {
+  const sim::Params& p = params_;
+  const sim::PlayerType& type = s.player.type;
+  const sim::Vec2 rel = s.ball.pos - s.player.pos;
+  const double d = rel.R();
+  if (d > type.player_size + p.ball_size + type.kickable_margin) return std::nullopt;
+  const sim::Vec2 a = sim::Vec2{settings_.target_speed, 0.0} - s.ball.vel;
+  if (a.R() > p.ball_accel_max) return std::nullopt;
+  const double dir_diff = std::fabs(sim::NormalizeAngle(rel.Th() - s.player.body));
+  const double dist_ball = d - type.player_size - p.ball_size;
+  const double rate = type.kick_power_rate *
+                      (1.0 - 0.25 * dir_diff / sim::kPi - 0.25 * dist_ball / type.kickable_margin);
+  if (rate <= 0.0) return std::nullopt;
+  const double power = a.R() / rate;
+  const double dir = sim::Rad2Deg(sim::NormalizeAngle(a.Th() - s.player.body));
+  return std::make_pair(sim::Command::Kick(std::min(power, p.maxpower), dir), power);
+}
+
+sim::Command KickMdp::ActionCommand(const State& s, int action) const {
+  if (action < kKickNumActions) return KickActionCommand(action);
+  const auto exact = ExactFinalKick(s);
+  // Without an exact kick the action is a kick of power 0: it keeps the ball untouched.
+  return exact ? exact->first : sim::Command::Kick(0.0, 0.0);
+}
+
+void KickMdp::Successor(const State& s, int action, State* out) const {
+  Transition(s, ActionCommand(s, action), false, 0, out);
+}
+
+void KickMdp::Step(const State& s, int action, rl::Rng* rng, State* out) const {
+  Transition(s, ActionCommand(s, action), true, rng->NextU64(), out);
+}
+
+void KickMdp::Apply(const State& s, const sim::Command& command, bool noise, uint64_t noise_seed,
+                    State* out) const {
+  Transition(s, command, noise, noise_seed, out);
+}
+
+void KickMdp::Features(const State& s, double* out) const {
+  sim::Vec2 rel = s.ball.pos - s.player.pos;
+  sim::Vec2 vel = s.ball.vel;
+  if (settings_.encoding == KickEncoding::kK5) {
+    // Target frame = world frame. phi = body - (target + 180); mirror y when phi < 0.
+    double phi = sim::NormalizeAngle(s.player.body - sim::kPi);
+    if (phi < 0.0) {
+      rel.y = -rel.y;
+      vel.y = -vel.y;
+      phi = -phi;
+    }
+    out[0] = rel.x;
+    out[1] = rel.y;
+    out[2] = vel.x;
+    out[3] = vel.y;
+    out[4] = phi;
+    return;
+  }
+  // K4: body frame; mirror so that the target direction relative to the body is >= 0.
+  const double body = s.player.body;
+  rel = rel.Rotated(-body);
+  vel = vel.Rotated(-body);
+  if (sim::NormalizeAngle(-body) < 0.0) {
+    rel.y = -rel.y;
+    vel.y = -vel.y;
+  }
+  out[0] = rel.x;
+  out[1] = rel.y;
+  out[2] = vel.x;
+  out[3] = vel.y;
+}
+
+int KickMdp::NetIndex(const State& s) const {
+  if (settings_.encoding == KickEncoding::kK5) return 0;
+  const double tau = std::fabs(sim::NormalizeAngle(-s.player.body));  // target rel. body
+  const int sector = static_cast<int>(tau / sim::Deg2Rad(20.0));
+  return sector < kK4Sectors ? sector : kK4Sectors - 1;
+}
+
+std::vector<std::string> KickMdp::FeatureNames() const {
+  if (settings_.encoding == KickEncoding::kK5) {
+    return {"ball_x_target", "ball_y_target", "ball_vx_target", "ball_vy_target",
+            "abs_body_minus_target_plus_180"};
+  }
+  return {"ball_x_body", "ball_y_body", "ball_vx_body", "ball_vy_body"};
+}
+
+sim::WorldState KickMdp::ToWorld(const State& s) const {
+  sim::WorldState w = sim::MakeWorld(params_, 0);
+  w.num_players = 1;
+  w.players[0] = s.player;
+  w.ball = s.ball;
+  w.time = s.t;
+  return w;
+}
+
+}  // namespace stormer::skills

@@ -1,0 +1,210 @@
+// Tests of skills/kick/kick_mdp.cc: the MDP conformance suite, the action grid, the start
+// sampler, S+ / S-, features and their mirror symmetry, the exact final kick and the kick-noise
+// success probability (against Monte Carlo on the real noisy step).
+#include "skills/kick/kick_mdp.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "librl/mdp_check.h"
+
+namespace stormer::skills {
+namespace {
+
+KickMdp Mdp(double speed, KickEncoding enc = KickEncoding::kK5, sim::Params p = {}) {
+  KickMdpSettings s;
+  s.target_speed = speed;
+  s.encoding = enc;
+  return KickMdp(p, s);
+}
+
+TEST(KickMdpTest, PassesTheMdpConformanceSuite) {
+  for (KickEncoding enc : {KickEncoding::kK5, KickEncoding::kK4}) {
+    const KickMdp mdp = Mdp(2.5, enc);
+    const std::vector<std::string> problems = rl::CheckMdp(mdp, {.episodes = 10});
+    EXPECT_TRUE(problems.empty()) << problems.front();
+  }
+}
+
+TEST(KickMdpTest, ActionGridIsThePapers536PlusTheExactKick) {
+  const KickMdp mdp = Mdp(2.5);
+  EXPECT_EQ(mdp.NumActions(), 537);
+  sim::Command c = KickActionCommand(0);
+  EXPECT_EQ(c.type, sim::CommandType::kKick);
+  EXPECT_DOUBLE_EQ(c.power, 20.0);
+  EXPECT_DOUBLE_EQ(c.dir, -180.0);
+  c = KickActionCommand(499);
+  EXPECT_DOUBLE_EQ(c.power, 100.0);
+  EXPECT_NEAR(c.dir, -180.0 + 3.6 * 99, 1e-12);
+  c = KickActionCommand(500);
+  EXPECT_EQ(c.type, sim::CommandType::kTurn);
+  EXPECT_DOUBLE_EQ(c.dir, -180.0);
+  EXPECT_DOUBLE_EQ(KickActionCommand(535).dir, 170.0);
+  KickMdpSettings grid_only;
+  grid_only.exact_final_kick = false;
+  EXPECT_EQ(KickMdp(sim::Params{}, grid_only).NumActions(), 536);
+}
+
+TEST(KickMdpTest, StartStatesAreInTheKickableRingAndDeterministic) {
+  const KickMdp mdp = Mdp(2.0);
+  double sum_cos = 0.0;
+  for (uint64_t seed = 1; seed <= 2000; ++seed) {
+    const KickState s = mdp.Reset(seed);
+    const double r = mdp.RelativeDistance(s);
+    ASSERT_GE(r, 0.1);
+    ASSERT_LE(r, 1.0);
+    ASSERT_LE(s.ball.vel.R(), 0.6 + 1e-12);
+    KickState next = s;
+    next.ball.pos = s.ball.pos + s.ball.vel;
+    ASSERT_GE(mdp.RelativeDistance(next), 0.1);
+    ASSERT_LE(mdp.RelativeDistance(next), 1.0);
+    ASSERT_EQ(s.player.vel.R2(), 0.0);
+    ASSERT_EQ(s.terminal, rl::Terminal::kNone);
+    sum_cos += std::cos(s.player.body);
+  }
+  EXPECT_LT(std::fabs(sum_cos / 2000), 0.1);  // body angle roughly uniform
+  const KickState a = mdp.Reset(77), b = mdp.Reset(77), c = mdp.Reset(78);
+  EXPECT_EQ(a.ball.pos, b.ball.pos);
+  EXPECT_NE(a.ball.pos, c.ball.pos);
+}
+
+// The player at the origin facing +x, the ball 0.5 m ahead at rest.
+KickState Ahead(const KickMdp& mdp) {
+  KickState s = mdp.Reset(1);
+  s.player.pos = {0, 0};
+  s.player.vel = {0, 0};
+  s.player.body = 0.0;
+  s.player.body_pending = 0.0;
+  s.ball.pos = {0.5, 0};
+  s.ball.vel = {0, 0};
+  return s;
+}
+
+TEST(KickMdpTest, SuccessNeedsSpeedAngleAndAClearPath) {
+  const KickMdp mdp = Mdp(2.5);
+  const KickState s = Ahead(mdp);
+  EXPECT_TRUE(mdp.IsSuccess(s, {2.5, 0.0}));
+  EXPECT_TRUE(mdp.IsSuccess(s, {2.59, 0.0}));
+  EXPECT_FALSE(mdp.IsSuccess(s, {2.65, 0.0}));
+  EXPECT_FALSE(mdp.IsSuccess(s, sim::Vec2::Polar(2.5, sim::Deg2Rad(6))));
+  EXPECT_TRUE(mdp.IsSuccess(s, sim::Vec2::Polar(2.5, sim::Deg2Rad(4.9))));
+  // A slow ball kicked forward from behind the player ends next to his body: not clear. (A fast
+  // one jumps past him within the cycle; only the positions of the next 3 cycles are checked.)
+  const KickMdp slow = Mdp(0.5);
+  KickState behind = Ahead(slow);
+  behind.ball.pos = {-0.6, 0.0};
+  EXPECT_FALSE(slow.IsSuccess(behind, {0.5, 0.0}));
+  behind.ball.pos = {-0.6, 1.0};
+  EXPECT_TRUE(slow.IsSuccess(behind, {0.5, 0.0}));
+}
+
+TEST(KickMdpTest, TransitionsClassifyLostBallAndSuccess) {
+  const KickMdp mdp = Mdp(2.5);
+  const KickState s = Ahead(mdp);
+  KickState out;
+  // Kick 100 straight ahead from 0.5 m: u = 2.589 (PHYSICS.md §14.1), within 0.1 of 2.5.
+  mdp.Apply(s, sim::Command::Kick(100, 0), false, 0, &out);
+  EXPECT_TRUE(out.kicked);
+  EXPECT_NEAR(out.u.x, 2.5891071, 1e-6);
+  EXPECT_EQ(out.terminal, rl::Terminal::kSuccess);
+  // The same kick at power 60 leaves the ball too slow and out of reach: failure.
+  mdp.Apply(s, sim::Command::Kick(60, 0), false, 0, &out);
+  EXPECT_EQ(out.terminal, rl::Terminal::kFailure);
+  // A turn keeps the resting ball: not terminal, time advances.
+  mdp.Apply(s, sim::Command::Turn(30), false, 0, &out);
+  EXPECT_EQ(out.terminal, rl::Terminal::kNone);
+  EXPECT_EQ(out.t, 1);
+  EXPECT_FALSE(out.kicked);
+}
+
+TEST(KickMdpTest, FeaturesAreMirrorSymmetric) {
+  for (KickEncoding enc : {KickEncoding::kK5, KickEncoding::kK4}) {
+    const KickMdp mdp = Mdp(2.0, enc);
+    for (uint64_t seed = 1; seed <= 200; ++seed) {
+      const KickState s = mdp.Reset(seed);
+      KickState m = s;  // mirror in y (the target +x is its own mirror image)
+      m.ball.pos.y = -s.ball.pos.y;
+      m.ball.vel.y = -s.ball.vel.y;
+      m.player.body = -s.player.body;
+      double f[5], g[5];
+      mdp.Features(s, f);
+      mdp.Features(m, g);
+      for (int i = 0; i < mdp.NumFeatures(); ++i) ASSERT_NEAR(f[i], g[i], 1e-12) << i;
+      ASSERT_EQ(mdp.NetIndex(s), mdp.NetIndex(m));
+      ASSERT_GE(mdp.NetIndex(s), 0);
+      ASSERT_LT(mdp.NetIndex(s), mdp.NumNets());
+    }
+  }
+}
+
+TEST(KickMdpTest, ExactFinalKickHitsTheTargetVelocity) {
+  const KickMdp mdp = Mdp(1.5);
+  int found = 0;
+  for (uint64_t seed = 1; seed <= 300; ++seed) {
+    const KickState s = mdp.Reset(seed);
+    const auto exact = mdp.ExactFinalKick(s);
+    if (!exact || exact->second > 100.0) continue;
+    ++found;
+    KickState out;
+    mdp.Apply(s, exact->first, false, 0, &out);
+    ASSERT_NEAR(out.u.x, 1.5, 1e-9);
+    ASSERT_NEAR(out.u.y, 0.0, 1e-9);
+  }
+  EXPECT_GT(found, 100);
+}
+
+TEST(KickMdpTest, SuccessProbabilityMatchesMonteCarloOnTheNoisyStep) {
+  const KickMdp mdp = Mdp(2.5);
+  int checked = 0;
+  for (uint64_t seed = 1; seed < 5000 && checked < 6; ++seed) {
+    const KickState s = mdp.Reset(seed);
+    // A grid kick close to the target: the probability is between 0 and 1.
+    for (int a = 0; a < kKickNumKicks; ++a) {
+      KickState model;
+      mdp.Successor(s, a, &model);
+      if (model.terminal != rl::Terminal::kSuccess) continue;
+      const sim::Command c = KickActionCommand(a);
+      const double p = mdp.KickSuccessProbability(s, c);
+      if (p < 0.2 || p > 0.8) continue;
+      int hits = 0;
+      const int n = 4000;
+      rl::Rng rng(seed);
+      for (int i = 0; i < n; ++i) {
+        KickState out;
+        mdp.Apply(s, c, true, rng.NextU64(), &out);
+        hits += out.terminal == rl::Terminal::kSuccess ? 1 : 0;
+      }
+      // Quadrature error plus 4 standard errors of the Monte Carlo estimate.
+      EXPECT_NEAR(p, static_cast<double>(hits) / n, 0.05 + 4 * std::sqrt(0.25 / n))
+          << "seed " << seed << " action " << a;
+      EXPECT_NEAR(model.success_cost, 1.0 - p, 1e-12);
+      ++checked;
+      break;
+    }
+  }
+  EXPECT_EQ(checked, 6);
+}
+
+TEST(KickMdpTest, WithoutKickNoiseSuccessIsCertain) {
+  sim::Params p;
+  p.kick_rand = 0.0;
+  const KickMdp mdp = Mdp(2.5, KickEncoding::kK5, p);
+  KickState out;
+  mdp.Apply(Ahead(mdp), sim::Command::Kick(100, 0), false, 0, &out);
+  EXPECT_EQ(out.terminal, rl::Terminal::kSuccess);
+  EXPECT_EQ(mdp.TerminalCost(out), 0.0);
+}
+
+TEST(KickMdpTest, SpeedClasses) {
+  EXPECT_EQ(KickSpeedClass(0.5), 0);
+  EXPECT_EQ(KickSpeedClass(1.0), 0);
+  EXPECT_EQ(KickSpeedClass(1.01), 1);
+  EXPECT_EQ(KickSpeedClass(2.5), 2);
+  EXPECT_EQ(KickSpeedClass(2.9), 3);
+  EXPECT_EQ(KickSpeedClass(5.0), 3);
+  EXPECT_EQ(KickTaskName(2), "kick-2.5");
+}
+
+}  // namespace
+}  // namespace stormer::skills
