@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "benchmark: %s\n", note.c_str());
       if (json) {
         for (const skills::KickBenchRow& r : report.rows) {
-          rows.push_back(nlohmann::ordered_json::parse(skills::KickBenchRowJson(r)));
+          rows.push_back(skills::KickBenchRowJson(r));
         }
       } else {
         std::printf(

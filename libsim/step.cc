@@ -70,24 +70,17 @@ void IntakeKick(const Params& p, const StepOptions& opt, WorldState* s, int i, d
   Player& pl = s->players[i];
   pl.counts.kick++;
   pl.state_bits |= kKick;
-  if (KickForbidden(s->mode) || !Kickable(p, *s, i)) {
+  const KickModel k = KickForbidden(s->mode) ? KickModel{} : KickModelOf(p, pl, s->ball);
+  if (!k.kickable) {
     pl.state_bits |= kKickFault;
     return;
   }
   power = Clamp(power, p.minpower, p.maxpower);
   const double dir = Deg2Rad(Clamp(dir_deg, p.minmoment, p.maxmoment));
-  const Vec2 rel = s->ball.pos - pl.pos;
-  const double dir_diff = std::fabs(NormalizeAngle(rel.Th() - pl.body));
-  const double dist_ball = rel.R() - pl.type.player_size - p.ball_size;
-  const double eff = power * pl.type.kick_power_rate *
-                     (1.0 - 0.25 * dir_diff / kPi - 0.25 * dist_ball / pl.type.kickable_margin);
-  Vec2 accel = Vec2::Polar(eff, dir + pl.body);
+  Vec2 accel = Vec2::Polar(k.Accel(pl.type, power), dir + pl.body);
   const double kick_rand = KickRand(p, pl);
   if (opt.noise && kick_rand > 0.0) {
-    const double pos_rate = 0.5 + 0.25 * (dir_diff / kPi + dist_ball / pl.type.kickable_margin);
-    const double speed_rate = 0.5 + 0.5 * (s->ball.vel.R() / (p.ball_speed_max * p.ball_decay));
-    const double max_rand = kick_rand * (power / p.maxpower) * (pos_rate + speed_rate);
-    accel += PolarNoise(&s->rng, max_rand);
+    accel += PolarNoise(&s->rng, k.NoiseMax(kick_rand, power, p.maxpower));
   }
   s->ball.accel += accel;
   ev->ball_accelerated = true;
@@ -525,17 +518,27 @@ bool Kickable(const Params& p, const WorldState& s, int i) {
   return (s.ball.pos - pl.pos).R2() <= r * r;
 }
 
+KickModel KickModelOf(const Params& p, const Player& pl, const Ball& ball) {
+  KickModel k;
+  const Vec2 rel = ball.pos - pl.pos;
+  const double r = pl.type.player_size + p.ball_size + pl.type.kickable_margin;
+  k.kickable = rel.R2() <= r * r;
+  if (!k.kickable) return k;
+  k.dir_diff = std::fabs(NormalizeAngle(rel.Th() - pl.body));
+  k.dist_ball = rel.R() - pl.type.player_size - p.ball_size;
+  k.rate = 1.0 - 0.25 * k.dir_diff / kPi - 0.25 * k.dist_ball / pl.type.kickable_margin;
+  k.pos_rate = 0.5 + 0.25 * (k.dir_diff / kPi + k.dist_ball / pl.type.kickable_margin);
+  k.speed_rate = 0.5 + 0.5 * (ball.vel.R() / (p.ball_speed_max * p.ball_decay));
+  return k;
+}
+
 Vec2 KickAccel(const Params& p, const WorldState& s, int i, double power, double dir_deg) {
-  if (!Kickable(p, s, i)) return {};
   const Player& pl = s.players[i];
+  const KickModel k = KickModelOf(p, pl, s.ball);
+  if (!k.kickable) return {};
   power = Clamp(power, p.minpower, p.maxpower);
   const double dir = Deg2Rad(Clamp(dir_deg, p.minmoment, p.maxmoment));
-  const Vec2 rel = s.ball.pos - pl.pos;
-  const double dir_diff = std::fabs(NormalizeAngle(rel.Th() - pl.body));
-  const double dist_ball = rel.R() - pl.type.player_size - p.ball_size;
-  const double eff = power * pl.type.kick_power_rate *
-                     (1.0 - 0.25 * dir_diff / kPi - 0.25 * dist_ball / pl.type.kickable_margin);
-  return Vec2::Polar(eff, dir + pl.body);
+  return Vec2::Polar(k.Accel(pl.type, power), dir + pl.body);
 }
 
 StepEvents Step(const Params& p, WorldState* s, std::span<const Command> commands,

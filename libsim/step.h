@@ -41,6 +41,30 @@ struct StepEvents {
 StepEvents Step(const Params& params, WorldState* state, std::span<const Command> commands,
                 const StepOptions& options = {});
 
+/// How well a player can kick the ball where it lies (PHYSICS.md §5.2-5.6), the numbers Step's
+/// kick uses; exposed for skills that plan kicks.
+struct KickModel {
+  bool kickable = false;    // ball within player_size + ball_size + kickable_margin
+  double dir_diff = 0.0;    // |direction of the ball relative to the body|, rad, in [0, pi]
+  double dist_ball = 0.0;   // distance minus player_size and ball_size, m
+  double rate = 0.0;        // 1 - 0.25 dir_diff/pi - 0.25 dist_ball/kickable_margin
+  double pos_rate = 0.0;    // kick noise: 0.5 + 0.25 (dir_diff/pi + dist_ball/kickable_margin)
+  double speed_rate = 0.0;  // kick noise: 0.5 + 0.5 |v_ball| / (ball_speed_max ball_decay)
+
+  /// The acceleration (m/cycle^2) a kick of the (already clamped) power gives.
+  double Accel(const PlayerType& type, double power) const {
+    return power * type.kick_power_rate * rate;
+  }
+  /// The kick-noise radius max_rand for the (clamped) power and a kick_rand (may be negative
+  /// for negative power, like the server's).
+  double NoiseMax(double kick_rand, double power, double maxpower) const {
+    return kick_rand * (power / maxpower) * (pos_rate + speed_rate);
+  }
+};
+
+/// The kick model of `player` for `ball`.
+KickModel KickModelOf(const Params& params, const Player& player, const Ball& ball);
+
 /// True iff the ball is within player i's kickable area (PHYSICS.md §5.2).
 bool Kickable(const Params& params, const WorldState& state, int player);
 

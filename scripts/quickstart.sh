@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Sets up (Debian packages), builds Release into build/, then runs the main job: the simulator
-# benchmark and a short demo episode written as a .rcg game log (build/demo.rcg).
+# Sets up (Debian packages), builds Release into build/, then runs the main job: the benchmark
+# (simulator throughput, and the learned kick against the baseline on the nets shipped in
+# data/nets/) and a short demo episode written as a .rcg game log (build/demo.rcg).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh"
-"$root/build/bin/benchmark" --sim
+"$root/build/bin/benchmark" --sim --skill kick
 "$root/build/bin/demo" --out "$root/build/demo.rcg"

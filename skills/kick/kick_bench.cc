@@ -30,23 +30,6 @@ std::string Hex(uint64_t v) {
   return buf;
 }
 
-std::string JsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 struct Job {
   int speed_class = 0;
   std::string preset;
@@ -179,16 +162,22 @@ KickBenchReport RunKickBenchmark(const KickBenchSettings& settings) {
   return report;
 }
 
-std::string KickBenchRowJson(const KickBenchRow& row) {
+nlohmann::ordered_json KickBenchRowJson(const KickBenchRow& row) {
   // The interval is rounded outwards so that it still contains the rate.
   const double lo = std::floor(row.ci_low * 1000.0) / 1000.0;
   const double hi = std::ceil(row.ci_high * 1000.0) / 1000.0;
   const double mean = std::round(row.mean_cycles * 100.0) / 100.0;
-  return "{\"task\": " + JsonString(row.task) + ", \"policy\": " + JsonString(row.policy) +
-         ", \"preset\": " + JsonString(row.preset) + ", \"n\": " + std::to_string(row.n) +
-         ", \"successes\": " + std::to_string(row.successes) + ", \"rate\": " + Exact(row.rate) +
-         ", \"ci95\": [" + Exact(lo) + ", " + Exact(hi) + "], \"mean_cycles\": " + Exact(mean) +
-         ", \"rate_observed\": " + Exact(row.rate_observed) + "}";
+  nlohmann::ordered_json j;
+  j["task"] = row.task;
+  j["policy"] = row.policy;
+  j["preset"] = row.preset;
+  j["n"] = row.n;
+  j["successes"] = row.successes;
+  j["rate"] = row.rate;
+  j["ci95"] = {lo, hi};
+  j["mean_cycles"] = mean;
+  j["rate_observed"] = row.rate_observed;
+  return j;
 }
 
 std::string KickBenchTable(const std::vector<KickBenchRow>& rows) {

@@ -10,6 +10,7 @@
 // note.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -83,7 +84,7 @@ KickBenchReport RunKickBenchmark(const KickBenchSettings& settings);
 /// rate_observed; e.g. {"task": "kick-2.5", "policy": "learned", "preset": "v19", "n": 1000,
 /// "successes": 962, "rate": 0.962, "ci95": [0.948, 0.973], "mean_cycles": 4.1,
 /// "rate_observed": 0.93}. Rates are exact (shortest round-trip form).
-std::string KickBenchRowJson(const KickBenchRow& row);
+nlohmann::ordered_json KickBenchRowJson(const KickBenchRow& row);
 
 /// The rows as a plain-text table with a header line.
 std::string KickBenchTable(const std::vector<KickBenchRow>& rows);

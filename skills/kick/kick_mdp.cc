@@ -160,7 +160,8 @@ const AngleTable& Angles() {
 }  // namespace
 
 double KickMdp::ValueBound(const State& s) const {
-  if (!settings_.exact_kick_bound || s.player.type.kick_rand > 0.0) return 1.0;
+  if (!settings_.exact_kick_bound) return 1.0;
+  if (s.player.type.kick_rand > 0.0 && !settings_.bound_with_kick_noise) return 1.0;
   // Only with a margin: the real state will differ from this model state by the motion noise of
   // the step that leads here, and the final kick is then re-aimed from the real state.
   const auto exact = ExactFinalKick(s);
@@ -171,33 +172,22 @@ double KickMdp::ValueBound(const State& s) const {
 }
 
 double KickMdp::KickNoiseRadius(const State& s, const sim::Command& kick) const {
-  const sim::PlayerType& type = s.player.type;
-  if (kick.type != sim::CommandType::kKick || type.kick_rand <= 0.0) return 0.0;
-  const sim::Params& p = params_;
-  const double power = std::clamp(kick.power, p.minpower, p.maxpower);
-  const sim::Vec2 rel = s.ball.pos - s.player.pos;
-  const double d = rel.R();
-  if (d > type.player_size + p.ball_size + type.kickable_margin) return 0.0;
-  const double dir_diff = std::fabs(sim::NormalizeAngle(rel.Th() - s.player.body));
-  const double dist_ball = d - type.player_size - p.ball_size;
-  const double pos_rate = 0.5 + 0.25 * (dir_diff / sim::kPi + dist_ball / type.kickable_margin);
-  const double speed_rate = 0.5 + 0.5 * (s.ball.vel.R() / (p.ball_speed_max * p.ball_decay));
-  return std::fabs(type.kick_rand * (power / p.maxpower) * (pos_rate + speed_rate));
+  if (kick.type != sim::CommandType::kKick || s.player.type.kick_rand <= 0.0) return 0.0;
+  const sim::KickModel k = sim::KickModelOf(params_, s.player, s.ball);
+  if (!k.kickable) return 0.0;
+  const double power = std::clamp(kick.power, params_.minpower, params_.maxpower);
+  return std::fabs(k.NoiseMax(s.player.type.kick_rand, power, params_.maxpower));
 }
 
 double KickMdp::KickSuccessProbability(const State& s, const sim::Command& kick, int radii) const {
   if (kick.type != sim::CommandType::kKick || s.player.type.kick_rand <= 0.0) return 1.0;
   const sim::Params& p = params_;
-  const sim::PlayerType& type = s.player.type;
-  if ((s.ball.pos - s.player.pos).R() > type.player_size + p.ball_size + type.kickable_margin) {
-    return 0.0;
-  }
+  const sim::KickModel k = sim::KickModelOf(p, s.player, s.ball);
+  if (!k.kickable) return 0.0;
   const double max_rand = KickNoiseRadius(s, kick);
-  sim::WorldState& w = ScratchWorld();
-  w.num_players = 1;
-  w.players[0] = s.player;
-  w.ball = s.ball;
-  const sim::Vec2 a0 = sim::KickAccel(p, w, 0, kick.power, kick.dir);
+  const double power = std::clamp(kick.power, p.minpower, p.maxpower);
+  const double dir = sim::Deg2Rad(std::clamp(kick.dir, p.minmoment, p.maxmoment));
+  const sim::Vec2 a0 = sim::Vec2::Polar(k.Accel(s.player.type, power), dir + s.player.body);
   const double lo = std::max(0.0, settings_.target_speed - settings_.speed_tolerance);
   const double hi = settings_.target_speed + settings_.speed_tolerance;
   const double tan_max = std::tan(sim::Deg2Rad(settings_.angle_tolerance_deg));
@@ -220,21 +210,15 @@ double KickMdp::KickSuccessProbability(const State& s, const sim::Command& kick,
 }
 
 std::optional<std::pair<sim::Command, double>> KickMdp::ExactFinalKick(const State& s) const {
-  const sim::Params& p = params_;
-  const sim::PlayerType& type = s.player.type;
-  const sim::Vec2 rel = s.ball.pos - s.player.pos;
-  const double d = rel.R();
-  if (d > type.player_size + p.ball_size + type.kickable_margin) return std::nullopt;
+  const sim::KickModel k = sim::KickModelOf(params_, s.player, s.ball);
+  if (!k.kickable) return std::nullopt;
   const sim::Vec2 a = sim::Vec2{settings_.target_speed, 0.0} - s.ball.vel;
-  if (a.R() > p.ball_accel_max) return std::nullopt;
-  const double dir_diff = std::fabs(sim::NormalizeAngle(rel.Th() - s.player.body));
-  const double dist_ball = d - type.player_size - p.ball_size;
-  const double rate = type.kick_power_rate *
-                      (1.0 - 0.25 * dir_diff / sim::kPi - 0.25 * dist_ball / type.kickable_margin);
-  if (rate <= 0.0) return std::nullopt;
-  const double power = a.R() / rate;
+  if (a.R() > params_.ball_accel_max) return std::nullopt;
+  const double per_power = k.Accel(s.player.type, 1.0);
+  if (per_power <= 0.0) return std::nullopt;
+  const double power = a.R() / per_power;
   const double dir = sim::Rad2Deg(sim::NormalizeAngle(a.Th() - s.player.body));
-  return std::make_pair(sim::Command::Kick(std::min(power, p.maxpower), dir), power);
+  return std::make_pair(sim::Command::Kick(std::min(power, params_.maxpower), dir), power);
 }
 
 sim::Command KickMdp::ActionCommand(const State& s, int action) const {

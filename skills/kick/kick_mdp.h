@@ -68,6 +68,7 @@ struct KickMdpSettings {
   // precise model promise of a perfect kick one cycle later invites an optimistic delay trap
   // (measured on the 2.5 class: 64% with the bound against 88% without).
   bool exact_kick_bound = true;
+  bool bound_with_kick_noise = false;  // also with kick noise (off: see above)
   double bound_power_fraction = 0.85;  // bound only if the exact kick needs <= this x maxpower
   double bound_max_rel_dist = 0.9;     // ... and the ball's relative distance is <= this
 };

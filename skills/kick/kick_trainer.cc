@@ -246,7 +246,11 @@ std::string DescribeKickMdpSettings(const KickMdpSettings& m) {
          " max_steps=" + std::to_string(m.max_steps) +
          " start_ball_speed=" + Exact(m.start_ball_speed) +
          " encoding=" + EncodingName(m.encoding) +
-         " exact_final_kick=" + (m.exact_final_kick ? "1" : "0");
+         " exact_final_kick=" + (m.exact_final_kick ? "1" : "0") +
+         " exact_kick_bound=" + (m.exact_kick_bound ? "1" : "0") +
+         " bound_with_kick_noise=" + (m.bound_with_kick_noise ? "1" : "0") +
+         " bound_power_fraction=" + Exact(m.bound_power_fraction) +
+         " bound_max_rel_dist=" + Exact(m.bound_max_rel_dist);
 }
 
 rl::RtdpSettings KickTrainRtdpSettings(const KickTrainSettings& s) {

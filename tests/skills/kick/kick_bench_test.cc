@@ -33,23 +33,19 @@ KickEvalResult Result(int n, int successes, int observed, double mean_cycles) {
 }
 
 // Reads the numbers of "ci95": [lo, hi] from a JSON row.
-std::pair<double, double> JsonCi(const std::string& json) {
-  const size_t at = json.find("\"ci95\": [");
-  EXPECT_NE(at, std::string::npos);
-  const size_t start = at + 9;
-  const size_t comma = json.find(", ", start);
-  const size_t end = json.find(']', comma);
-  return {std::stod(json.substr(start, comma - start)),
-          std::stod(json.substr(comma + 2, end - comma - 2))};
+std::pair<double, double> JsonCi(const nlohmann::ordered_json& json) {
+  return {json.at("ci95").at(0).get<double>(), json.at("ci95").at(1).get<double>()};
 }
 
 TEST(KickBenchRowTest, JsonHasExactlyTheDocumentedKeysInOrder) {
   const KickBenchRow row =
       MakeKickBenchRow("kick-2.5", "learned", "v19", Result(1000, 962, 930, 4.1));
-  EXPECT_EQ(KickBenchRowJson(row),
-            "{\"task\": \"kick-2.5\", \"policy\": \"learned\", \"preset\": \"v19\", \"n\": 1000, "
-            "\"successes\": 962, \"rate\": 0.962, \"ci95\": [0.948, 0.973], \"mean_cycles\": 4.1, "
-            "\"rate_observed\": 0.93}");
+  EXPECT_EQ(KickBenchRowJson(row).dump(),
+            nlohmann::ordered_json::parse(
+                "{\"task\": \"kick-2.5\", \"policy\": \"learned\", \"preset\": \"v19\", "
+                "\"n\": 1000, \"successes\": 962, \"rate\": 0.962, \"ci95\": [0.948, 0.973], "
+                "\"mean_cycles\": 4.1, \"rate_observed\": 0.93}")
+                .dump());
   EXPECT_DOUBLE_EQ(row.rate_observed, 0.93);
 }
 
@@ -136,7 +132,7 @@ TEST_F(KickBenchTest, EvaluatesLearnedAndBaselineOnTheSameStarts) {
     EXPECT_GE(r.ci_high, r.rate);
     EXPECT_GE(r.ci_low, 0.0);
     EXPECT_LE(r.ci_high, 1.0);
-    EXPECT_EQ(KickBenchRowJson(r).rfind("{\"task\": \"kick-1.0\", \"policy\": ", 0), 0u);
+    EXPECT_EQ(KickBenchRowJson(r).dump().rfind("{\"task\":\"kick-1.0\",\"policy\":", 0), 0u);
   }
 }
 
