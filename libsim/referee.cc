@@ -282,6 +282,7 @@ void BallStuckReferee(const Params& p, WorldState* s) {
 
 void FreeKickReferee(const Params& p, WorldState* s) {
   const PlayMode m = s->mode;
+  if (m == PlayMode::kPlayOn) return;
   if (m == PlayMode::kAfterGoalL || m == PlayMode::kAfterGoalR) {
     ClearPlayersFromBall(p, s, m == PlayMode::kAfterGoalL ? Side::kLeft : Side::kRight,
                          kCentreCircleRadius);

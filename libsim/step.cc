@@ -404,8 +404,9 @@ struct Kinematics {
 
 // The per-object update "_inc" of PHYSICS.md §4, for one object. Works on a local copy so that
 // the compiler keeps it in registers. Returns true on a goal-post collision.
-bool MoveObject(const Params& p, const StepOptions& opt, const MotionModel& m, Vec2 wind,
-                double wind_rand, Rng* rng, Kinematics* k, Vec2* vel_after_accel) {
+[[gnu::always_inline]] inline bool MoveObject(const Params& p, const StepOptions& opt,
+                                              const MotionModel& m, Vec2 wind, double wind_rand,
+                                              Rng* rng, Kinematics* k, Vec2* vel_after_accel) {
   Vec2 pos = k->pos;
   Vec2 vel = k->vel;
   const Vec2 accel = k->accel;
@@ -454,26 +455,35 @@ void MoveAll(const Params& p, const StepOptions& opt, WorldState* s, StepEvents*
   // distribution (PHYSICS.md §3 B2) and saves a shuffle.
   const MotionModel ball_model{p.ball_accel_max, p.ball_speed_max, p.ball_rand,
                                p.ball_decay,     p.ball_size,      p.ball_weight};
-  if (s->referee.holder < 0) {
+  // An object at rest with nothing pushing it, away from the posts, stays exactly as it is (no
+  // noise: its radius is 0; no wind: it scales with |v|; decay keeps 0).
+  auto at_rest = [](const Vec2& pos, const Vec2& vel, const Vec2& accel, double radius) {
+    return vel.x == 0.0 && vel.y == 0.0 && accel.x == 0.0 && accel.y == 0.0 &&
+           std::fabs(pos.x) < kPostX - kGoalPostRadius - radius;
+  };
+  if (s->referee.holder >= 0) {
+    ev->ball_vel_after_accel = s->ball.vel;
+  } else if (at_rest(s->ball.pos, s->ball.vel, s->ball.accel, p.ball_size)) {
+    ev->ball_vel_after_accel = s->ball.vel;
+  } else {
     Kinematics k{s->ball.pos, s->ball.vel, s->ball.accel};
     ev->post_collision =
         MoveObject(p, opt, ball_model, wind, wind_rand, &s->rng, &k, &ev->ball_vel_after_accel);
     s->ball.pos = k.pos;
     s->ball.vel = k.vel;
     s->ball.accel = k.accel;
-  } else {
-    ev->ball_vel_after_accel = s->ball.vel;
   }
   for (int i = 0; i < s->num_players; ++i) {
     Player& pl = s->players[i];
+    pl.body = pl.body_pending;
+    pl.neck = pl.neck_pending;
+    if (at_rest(pl.pos, pl.vel, pl.accel, pl.type.player_size)) continue;
     const double slow = pl.pos.y < 0.0 ? (pl.side == Side::kLeft ? p.slowness_on_top_for_left_team
                                                                  : p.slowness_on_top_for_right_team)
                                        : 1.0;
     const MotionModel model{p.player_accel_max * slow, pl.type.player_speed_max * slow,
                             PlayerRand(p, pl),         pl.type.player_decay,
                             pl.type.player_size,       p.player_weight};
-    pl.body = pl.body_pending;
-    pl.neck = pl.neck_pending;
     Kinematics k{pl.pos, pl.vel, pl.accel};
     if (MoveObject(p, opt, model, wind, wind_rand, &s->rng, &k, nullptr)) {
       pl.state_bits |= kPostCollide;
