@@ -395,6 +395,19 @@ struct MotionModel {
   double accel_max, speed_max, rand, decay, radius, weight;
 };
 
+// False when neither p nor the segment p -> p + v can touch any post circle of radius R: the
+// bounding box of the segment, grown by R, misses every post centre. (Conservative: true sends
+// the object through the exact post test.)
+bool NearPosts(const Params& p, Vec2 pos, Vec2 vel, double R) {
+  const double x_lo = std::fmin(pos.x, pos.x + vel.x) - R;
+  const double x_hi = std::fmax(pos.x, pos.x + vel.x) + R;
+  if (!(x_hi >= kPostX || x_lo <= -kPostX)) return false;
+  const double post_y = 0.5 * p.goal_width + kGoalPostRadius;
+  const double y_lo = std::fmin(pos.y, pos.y + vel.y) - R;
+  const double y_hi = std::fmax(pos.y, pos.y + vel.y) + R;
+  return (y_lo <= post_y && y_hi >= post_y) || (y_lo <= -post_y && y_hi >= -post_y);
+}
+
 // The moving part of one object: position, velocity and pending acceleration.
 struct Kinematics {
   Vec2 pos;
@@ -433,8 +446,7 @@ struct Kinematics {
     vel += w * (v / (m.weight * 10000.0));
   }
   bool post = false;
-  // Nothing between p and p + v comes near a post circle (all have |x| >= 52.44 - R).
-  if (std::fabs(pos.x) + std::fabs(vel.x) < kPostX - kGoalPostRadius - m.radius) {
+  if (!NearPosts(p, pos, vel, kGoalPostRadius + m.radius)) {
     pos += vel;
   } else {
     Vec2 target;
