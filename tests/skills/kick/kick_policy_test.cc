@@ -1,0 +1,93 @@
+// Tests of skills/kick/kick_policy.cc and kick_eval.cc: the quick win, the baseline, the learned
+// policy's use of the lookahead, and evaluation determinism.
+#include "skills/kick/kick_policy.h"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "skills/kick/kick_eval.h"
+
+namespace stormer::skills {
+namespace {
+
+KickMdp Mdp(double speed) {
+  KickMdpSettings s;
+  s.target_speed = speed;
+  return KickMdp(sim::Params{}, s);
+}
+
+TEST(KickPolicyTest, QuickWinIsAModelSuccess) {
+  const KickMdp mdp = Mdp(1.5);
+  int wins = 0;
+  for (uint64_t seed = 1; seed <= 200; ++seed) {
+    const KickState s = mdp.Reset(seed);
+    double cost = -1.0;
+    const std::optional<sim::Command> win = QuickWin(mdp, s, &cost);
+    if (!win) continue;
+    ++wins;
+    KickState next;
+    mdp.Apply(s, *win, false, 0, &next);
+    ASSERT_EQ(next.terminal, rl::Terminal::kSuccess);
+    ASSERT_GE(cost, 0.0);
+    ASSERT_LE(cost, 1.0);
+    ASSERT_LE(win->power, 100.0);
+  }
+  EXPECT_GT(wins, 50);
+}
+
+TEST(KickPolicyTest, BaselineBeatsDoingNothingAndPicksGridCommandsOtherwise) {
+  const KickMdp mdp = Mdp(2.5);
+  BaselineKickPolicy baseline(&mdp);
+  const KickEvalResult r = EvaluateKickPolicy(mdp, baseline, KickTestStarts(mdp, 0, 100));
+  EXPECT_GT(r.rate, 0.5);
+  EXPECT_GE(r.mean_cycles, 1.0);
+}
+
+TEST(KickPolicyTest, LearnedPolicyWithConstantNetFollowsTheModel) {
+  // A net that values every non-terminal state at 0.5: the lookahead then takes any model
+  // success (cost < 0.5) when one exists.
+  const KickMdp mdp = Mdp(2.0);
+  rl::Net net = rl::Net::Mlp(5, {2}, 1, rl::Activation::kTanh, rl::Activation::kLogistic);
+  net.set_params(Eigen::VectorXd::Zero(net.num_params()));
+  LearnedKickPolicy policy(&mdp, {net}, /*quick_win=*/false);
+  for (uint64_t seed = 1; seed <= 50; ++seed) {
+    const KickState s = mdp.Reset(seed);
+    const sim::Command c = policy.Act(s);
+    KickState next;
+    mdp.Apply(s, c, false, 0, &next);
+    bool any_success = false;
+    for (int a = 0; a < mdp.NumActions() && !any_success; ++a) {
+      KickState o;
+      mdp.Successor(s, a, &o);
+      any_success = o.terminal == rl::Terminal::kSuccess && o.success_cost < 0.5;
+    }
+    if (any_success) {
+      EXPECT_EQ(next.terminal, rl::Terminal::kSuccess) << seed;
+    }
+  }
+}
+
+TEST(KickEvalTest, SameResultsForAnyThreadCountAndDisjointSets) {
+  const KickMdp mdp = Mdp(2.0);
+  BaselineKickPolicy baseline(&mdp);
+  const std::vector<KickState> starts = KickTestStarts(mdp, 1, 60);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const KickEvalResult one = EvaluateKickPolicy(mdp, baseline, starts);
+  omp_set_num_threads(2);
+  const KickEvalResult two = EvaluateKickPolicy(mdp, baseline, starts);
+  omp_set_num_threads(threads);
+  EXPECT_EQ(one.successes, two.successes);
+  EXPECT_EQ(one.successes_observed, two.successes_observed);
+  EXPECT_EQ(one.mean_cycles, two.mean_cycles);
+  EXPECT_LE(one.ci_low, one.rate);
+  EXPECT_GE(one.ci_high, one.rate);
+  // The progress set (0) and the benchmark set (1) differ.
+  const std::vector<KickState> progress = KickTestStarts(mdp, 0, 60);
+  int same = 0;
+  for (size_t i = 0; i < starts.size(); ++i) same += starts[i].ball.pos == progress[i].ball.pos;
+  EXPECT_EQ(same, 0);
+}
+
+}  // namespace
+}  // namespace stormer::skills
