@@ -137,13 +137,9 @@ int main(int argc, char** argv) {
             kick.episodes, skills::KickBenchTable(report.rows).c_str());
       }
     }
-  } catch (const stormer::sim::ParamsError& e) {
-    std::fprintf(stderr, "benchmark: %s\n", e.what());
-    return 2;
-  } catch (const stormer::rl::FileError& e) {
-    std::fprintf(stderr, "benchmark: %s\n", e.what());
-    return 2;
-  } catch (const skills::KickBenchError& e) {
+  } catch (const std::runtime_error& e) {
+    // Bad input: a preset conf (sim::ParamsError), a net file (rl::FileError), a net that does
+    // not fit (skills::KickBenchError). The message names the file.
     std::fprintf(stderr, "benchmark: %s\n", e.what());
     return 2;
   }

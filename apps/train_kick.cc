@@ -131,13 +131,9 @@ int main(int argc, char** argv) {
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, nullptr);
     result = skills::TrainKick(settings, callbacks);
-  } catch (const stormer::sim::ParamsError& e) {
-    std::fprintf(stderr, "train-kick: %s\n", e.what());
-    return 2;
-  } catch (const stormer::rl::FileError& e) {
-    std::fprintf(stderr, "train-kick: %s\n", e.what());
-    return 2;
-  } catch (const skills::KickTrainError& e) {
+  } catch (const std::runtime_error& e) {
+    // Bad input: a preset conf (sim::ParamsError), a checkpoint or net file (rl::FileError),
+    // settings the checkpoint refuses (skills::KickTrainError). The message names the file.
     std::fprintf(stderr, "train-kick: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {

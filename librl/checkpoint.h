@@ -43,6 +43,26 @@ TrainerCheckpoint DecodeCheckpoint(std::string_view bytes, const std::string& la
 void SaveCheckpoint(const std::string& path, const TrainerCheckpoint& checkpoint);
 TrainerCheckpoint LoadCheckpoint(const std::string& path);
 
+// A trainer's MakeCheckpoint written atomically to *path* with the caller's Params hash and
+// metadata (what the trainers' SaveCheckpointFile do).
+template <typename Trainer>
+void SaveTrainerCheckpoint(const Trainer& trainer, const std::string& path, uint64_t params_hash,
+                           std::vector<std::pair<std::string, std::string>> metadata) {
+  TrainerCheckpoint checkpoint = trainer.MakeCheckpoint();
+  checkpoint.params_hash = params_hash;
+  checkpoint.metadata = std::move(metadata);
+  SaveCheckpoint(path, checkpoint);
+}
+
+// LoadCheckpoint + the trainer's RestoreCheckpoint; returns the checkpoint (e.g. to check its
+// params_hash).
+template <typename Trainer>
+TrainerCheckpoint LoadTrainerCheckpoint(Trainer* trainer, const std::string& path) {
+  TrainerCheckpoint checkpoint = LoadCheckpoint(path);
+  trainer->RestoreCheckpoint(checkpoint);
+  return checkpoint;
+}
+
 // Throws FileError(checkpoint.source, ...) unless the checkpoint was written by trainer kind
 // *trainer* with settings hash *settings_hash* and holds nets of the same topology as *nets*.
 void CheckCheckpointCompatible(const TrainerCheckpoint& checkpoint, std::string_view trainer,

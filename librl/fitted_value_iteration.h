@@ -231,17 +231,12 @@ class FittedValueIteration {
   // MakeCheckpoint + SaveCheckpoint (atomic), with the caller's Params hash and metadata.
   void SaveCheckpointFile(const std::string& path, uint64_t params_hash = 0,
                           std::vector<std::pair<std::string, std::string>> metadata = {}) const {
-    TrainerCheckpoint checkpoint = MakeCheckpoint();
-    checkpoint.params_hash = params_hash;
-    checkpoint.metadata = std::move(metadata);
-    SaveCheckpoint(path, checkpoint);
+    SaveTrainerCheckpoint(*this, path, params_hash, std::move(metadata));
   }
 
-  // LoadCheckpoint + RestoreCheckpoint; returns the checkpoint.
+  // LoadCheckpoint + RestoreCheckpoint; returns the checkpoint (e.g. to check its params_hash).
   TrainerCheckpoint LoadCheckpointFile(const std::string& path) {
-    TrainerCheckpoint checkpoint = LoadCheckpoint(path);
-    RestoreCheckpoint(checkpoint);
-    return checkpoint;
+    return LoadTrainerCheckpoint(this, path);
   }
 
  private:
