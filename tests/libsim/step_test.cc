@@ -4,10 +4,26 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <vector>
 
 #include "libsim/scenario.h"
+
+// Counts global allocations in this test executable (for "Step allocates nothing").
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace stormer::sim {
 namespace {
@@ -325,6 +341,20 @@ TEST(StepDeterminismTest, GoldenHashOf2v2After1000NoisyCycles) {
 TEST(StepDeterminismTest, SameSeedSameTrajectoryDifferentSeedDifferent) {
   EXPECT_EQ(Run2v2(5, 300), Run2v2(5, 300));
   EXPECT_NE(Run2v2(5, 300), Run2v2(6, 300));
+}
+
+TEST(StepTest, StepAllocatesNothing) {
+  const Params p;
+  WorldState s = Make2v2World(p, 3);
+  Rng policy(3, 7);
+  std::vector<std::vector<Command>> commands;
+  for (int t = 0; t < 2000; ++t) commands.push_back(RandomCommands(&policy, s));
+  const long before = g_allocations.load();
+  for (int t = 0; t < 2000; ++t) {
+    Step(p, &s, commands[t]);  // noise and referee on
+    Step(p, &s, commands[t], {.noise = false, .referee = false});
+  }
+  EXPECT_EQ(g_allocations.load(), before);
 }
 
 TEST(StepDeterminismTest, CopiesSteppedInLockstepStayEqual) {
