@@ -2,11 +2,21 @@
 #include "skills/kick/kick_policy.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "libsim/geometry.h"
 
 namespace stormer::skills {
+namespace {
+
+uint64_t Bits(double v) {
+  uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+}  // namespace
 
 std::optional<sim::Command> QuickWin(const KickMdp& mdp, const KickState& s, double* cost) {
   const auto exact = mdp.ExactFinalKick(s);
@@ -38,16 +48,24 @@ sim::Command BaselineKickPolicy::Act(const KickState& s) {
   return KickActionCommand(best);
 }
 
-LearnedKickPolicy::LearnedKickPolicy(const KickMdp* mdp, std::vector<rl::Net> nets, bool quick_win)
+LearnedKickPolicy::LearnedKickPolicy(const KickMdp* mdp, std::vector<rl::Net> nets, bool quick_win,
+                                     int noisy_samples)
     : mdp_(mdp),
       nets_(std::move(nets)),
       quick_win_(quick_win),
-      lookahead_(mdp, rl::LookaheadSettings{.min_parallel_candidates = 1 << 30}) {
+      noisy_samples_(noisy_samples),
+      lookahead_(mdp, rl::LookaheadSettings{.noisy_samples = noisy_samples,
+                                            .min_parallel_candidates = 1 << 30}) {
   rl::CheckValueNets(*mdp_, nets_);
 }
 
 sim::Command LearnedKickPolicy::Act(const KickState& s) {
-  const int a = lookahead_.Evaluate(nets_, s);
+  // Noisy samples are seeded from the state, so the policy stays a function of the state.
+  const uint64_t seed = noisy_samples_ > 0 ? rl::DeriveSeed(static_cast<uint64_t>(s.t),
+                                                            Bits(s.ball.pos.x), Bits(s.ball.pos.y),
+                                                            Bits(s.ball.vel.x) ^ Bits(s.ball.vel.y))
+                                           : 0;
+  const int a = lookahead_.Evaluate(nets_, s, seed);
   if (quick_win_) {
     // The quick win when its expected cost beats the lookahead's best q.
     double cost = 1.0;
@@ -58,7 +76,7 @@ sim::Command LearnedKickPolicy::Act(const KickState& s) {
 }
 
 std::unique_ptr<KickPolicy> LearnedKickPolicy::Clone() const {
-  return std::make_unique<LearnedKickPolicy>(mdp_, nets_, quick_win_);
+  return std::make_unique<LearnedKickPolicy>(mdp_, nets_, quick_win_, noisy_samples_);
 }
 
 }  // namespace stormer::skills

@@ -53,8 +53,11 @@ class BaselineKickPolicy : public KickPolicy {
 /// The learned skill: quick win, else greedy lookahead with the value nets.
 class LearnedKickPolicy : public KickPolicy {
  public:
-  /// `nets` must fit the MDP (one net for K5, one per sector for K4); copied.
-  LearnedKickPolicy(const KickMdp* mdp, std::vector<rl::Net> nets, bool quick_win = true);
+  /// `nets` must fit the MDP (one net for K5, one per sector for K4); copied. With
+  /// noisy_samples > 0 each action is valued by that many noisy successors (seeded from the
+  /// state), not by the model successor.
+  LearnedKickPolicy(const KickMdp* mdp, std::vector<rl::Net> nets, bool quick_win = true,
+                    int noisy_samples = 0);
   sim::Command Act(const KickState& s) override;
   std::unique_ptr<KickPolicy> Clone() const override;
   std::string Name() const override { return "learned"; }
@@ -63,6 +66,7 @@ class LearnedKickPolicy : public KickPolicy {
   const KickMdp* mdp_;
   std::vector<rl::Net> nets_;
   bool quick_win_;
+  int noisy_samples_;
   rl::Lookahead<KickMdp> lookahead_;
 };
 

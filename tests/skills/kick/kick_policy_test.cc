@@ -67,6 +67,20 @@ TEST(KickPolicyTest, LearnedPolicyWithConstantNetFollowsTheModel) {
   }
 }
 
+TEST(KickPolicyTest, NoisyLookaheadIsAFunctionOfTheState) {
+  const KickMdp mdp = Mdp(2.0);
+  rl::Net net = rl::Net::Mlp(5, {4}, 1, rl::Activation::kTanh, rl::Activation::kLogistic);
+  rl::Rng rng(9);
+  net.InitUniform(0.5, &rng);
+  LearnedKickPolicy a(&mdp, {net}, false, 3);
+  LearnedKickPolicy b(&mdp, {net}, false, 3);
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    const KickState s = mdp.Reset(seed);
+    EXPECT_EQ(FormatCommand(a.Act(s)), FormatCommand(b.Act(s)));
+    EXPECT_EQ(FormatCommand(a.Act(s)), FormatCommand(a.Clone()->Act(s)));
+  }
+}
+
 TEST(KickEvalTest, SameResultsForAnyThreadCountAndDisjointSets) {
   const KickMdp mdp = Mdp(2.0);
   BaselineKickPolicy baseline(&mdp);
