@@ -73,6 +73,11 @@ int main(int argc, char** argv) {
   app.add_option("--trials", settings.trials_per_cycle, "trials (start states) per cycle")
       ->capture_default_str();
   app.add_option("--lr", lr_text, "online backprop learning rate")->capture_default_str();
+  std::string encoding = "K5";
+  app.add_option("--encoding", encoding,
+                 "value-net inputs: K5 (one net per class) or K4 (one net per 20-degree sector)")
+      ->check(CLI::IsMember({"K5", "K4"}))
+      ->capture_default_str();
   app.add_option("--eval-states", settings.eval_states, "held-out progress starts per cycle")
       ->capture_default_str();
   app.add_option("--out", settings.out, "net file (default kick-<speed>-<preset>.net in cwd)");

@@ -12,17 +12,19 @@ namespace stormer::skills {
 KickSkill KickSkill::Load(const sim::Params& params, const std::string& preset_label,
                           const std::string& nets_dir) {
   std::array<std::vector<rl::Net>, kNumKickSpeedClasses> nets;
+  std::array<KickEncoding, kNumKickSpeedClasses> encodings{};
   for (int c = 0; c < kNumKickSpeedClasses; ++c) {
+    encodings[c] = KickEncoding::kK5;
     if (!KickClassFeasible(params, c)) continue;
-    KickEncoding encoding = KickEncoding::kK5;
-    nets[c] = LoadKickNets(KickNetPath(nets_dir, c, preset_label), params, c, &encoding);
+    nets[c] = LoadKickNets(KickNetPath(nets_dir, c, preset_label), params, c, &encodings[c]);
   }
-  return KickSkill(params, std::move(nets));
+  return KickSkill(params, std::move(nets), encodings);
 }
 
 KickSkill::KickSkill(const sim::Params& params,
-                     std::array<std::vector<rl::Net>, kNumKickSpeedClasses> nets)
-    : params_(params), nets_(std::move(nets)) {}
+                     std::array<std::vector<rl::Net>, kNumKickSpeedClasses> nets,
+                     std::array<KickEncoding, kNumKickSpeedClasses> encodings)
+    : params_(params), nets_(std::move(nets)), encodings_(encodings) {}
 
 KickState KickSkill::ToTargetFrame(const sim::WorldState& world, int player,
                                    double direction_rad) const {
@@ -47,6 +49,7 @@ sim::Command KickSkill::Command(const sim::WorldState& world, int player, double
   }
   KickMdpSettings settings;
   settings.target_speed = speed;
+  settings.encoding = encodings_[c];
   const KickMdp mdp(params_, settings);
   LearnedKickPolicy policy(&mdp, nets_[c]);
   return policy.Act(ToTargetFrame(world, player, direction_rad));

@@ -29,8 +29,10 @@ class KickSkill {
                         const std::string& nets_dir);
 
   /// A skill from nets in memory: nets[c] are the value nets of speed class c (empty: class not
-  /// available).
-  KickSkill(const sim::Params& params, std::array<std::vector<rl::Net>, kNumKickSpeedClasses> nets);
+  /// available), encodings[c] their state encoding.
+  KickSkill(const sim::Params& params, std::array<std::vector<rl::Net>, kNumKickSpeedClasses> nets,
+            std::array<KickEncoding, kNumKickSpeedClasses> encodings = {
+                KickEncoding::kK5, KickEncoding::kK5, KickEncoding::kK5, KickEncoding::kK5});
 
   /// The command that advances a kick of player `player` towards direction `direction_rad`
   /// (global frame) with departure speed `speed` (m/cycle). Throws std::invalid_argument when
@@ -46,6 +48,7 @@ class KickSkill {
  private:
   sim::Params params_;
   std::array<std::vector<rl::Net>, kNumKickSpeedClasses> nets_;
+  std::array<KickEncoding, kNumKickSpeedClasses> encodings_;
 };
 
 }  // namespace stormer::skills
