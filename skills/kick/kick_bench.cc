@@ -1,7 +1,6 @@
 // The kick benchmark; see kick_bench.h.
 #include "skills/kick/kick_bench.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -13,22 +12,10 @@
 #include "librl/net_file.h"
 #include "skills/kick/kick_policy.h"
 #include "skills/kick/kick_trainer.h"
+#include "skills/kick/text.h"
 
 namespace stormer::skills {
 namespace {
-
-// Shortest text that reads back as exactly `v`.
-std::string Exact(double v) {
-  char buf[64];
-  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-std::string Hex(uint64_t v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
 
 struct Job {
   int speed_class = 0;
@@ -53,8 +40,8 @@ std::vector<rl::Net> LoadKickNets(const std::string& path, const sim::Params& pa
   const uint64_t hash = sim::ParamsHash(params);
   if (file.params_hash != hash) {
     throw KickBenchError(path + ": trained under other physics (params hash " +
-                         Hex(file.params_hash) + ", preset '" + file.Metadata("preset", "?") +
-                         "'); this preset's hash is " + Hex(hash));
+                         HexText(file.params_hash) + ", preset '" + file.Metadata("preset", "?") +
+                         "'); this preset's hash is " + HexText(hash));
   }
   const std::string task = file.Metadata("task");
   if (!task.empty() && task != KickTaskName(speed_class)) {
@@ -116,7 +103,7 @@ KickBenchReport RunKickBenchmark(const KickBenchSettings& settings) {
       if (!KickClassFeasible(params, c)) {
         report.notes.push_back(KickTaskName(c) + " / " + preset +
                                ": skipped, not reachable (ball_speed_max " +
-                               Exact(params.ball_speed_max) + " m/cycle)");
+                               ExactText(params.ball_speed_max) + " m/cycle)");
         continue;
       }
       Job job;

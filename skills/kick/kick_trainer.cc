@@ -3,7 +3,6 @@
 
 #include <omp.h>
 
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +15,7 @@
 #include "libsim/geometry.h"
 #include "skills/kick/kick_eval.h"
 #include "skills/kick/kick_policy.h"
+#include "skills/kick/text.h"
 
 #ifndef STORMER_VERSION
 #define STORMER_VERSION "unknown"
@@ -29,19 +29,6 @@ using Metadata = std::vector<std::pair<std::string, std::string>>;
 // Metadata key marking a kick-trainer checkpoint, and its layout version.
 constexpr char kCheckpointKindKey[] = "kick_trainer";
 constexpr char kCheckpointKindVersion[] = "1";
-
-// Shortest text that reads back as exactly `v`.
-std::string Exact(double v) {
-  char buf[64];
-  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-std::string Hex(uint64_t v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
 
 const char* EncodingName(KickEncoding e) { return e == KickEncoding::kK5 ? "K5" : "K4"; }
 
@@ -62,9 +49,9 @@ Metadata CompatibilityKeys(const KickTrainSettings& s) {
       {"task", KickTaskName(s.speed_class)},
       {"seed", std::to_string(s.seed)},
       {"trials_per_cycle", std::to_string(s.trials_per_cycle)},
-      {"learning_rate", Exact(s.learning_rate)},
+      {"learning_rate", ExactText(s.learning_rate)},
       {"hidden", std::to_string(s.hidden)},
-      {"init_range", Exact(s.init_range)},
+      {"init_range", ExactText(s.init_range)},
       {"eval_states", std::to_string(s.eval_states)},
       {"encoding", EncodingName(s.encoding)},
       {"mdp_settings", DescribeKickMdpSettings(KickTrainMdpSettings(s))},
@@ -90,8 +77,8 @@ void CheckResumable(const rl::TrainerCheckpoint& ckpt, const KickTrainSettings& 
   if (ckpt.params_hash != params_hash) {
     throw KickTrainError(file + ": written under other physics (preset '" +
                          Lookup(ckpt.metadata, "preset") + "', params hash " +
-                         Hex(ckpt.params_hash) + "), this run uses preset '" + s.preset +
-                         "' (params hash " + Hex(params_hash) + "); refusing to resume");
+                         HexText(ckpt.params_hash) + "), this run uses preset '" + s.preset +
+                         "' (params hash " + HexText(params_hash) + "); refusing to resume");
   }
   for (const auto& [key, value] : CompatibilityKeys(s)) {
     const std::string stored = Lookup(ckpt.metadata, key);
@@ -114,7 +101,7 @@ rl::NetFile MakeNetFile(const KickTrainSettings& s, const KickMdp& mdp, uint64_t
   std::snprintf(ci, sizeof ci, "[%.4f, %.4f]", last.ci_low, last.ci_high);
   file.metadata = {
       {"task", KickTaskName(s.speed_class)},
-      {"target_speed", Exact(kKickSpeedClasses[s.speed_class])},
+      {"target_speed", ExactText(kKickSpeedClasses[s.speed_class])},
       {"preset", s.preset},
       {"seed", std::to_string(s.seed)},
       {"trainer", "rtdp-online"},
@@ -123,15 +110,15 @@ rl::NetFile MakeNetFile(const KickTrainSettings& s, const KickMdp& mdp, uint64_t
       {"cycles_requested", std::to_string(s.cycles)},
       {"updates", std::to_string(rtdp.updates())},
       {"trials_per_cycle", std::to_string(s.trials_per_cycle)},
-      {"learning_rate", Exact(s.learning_rate)},
+      {"learning_rate", ExactText(s.learning_rate)},
       {"hidden", std::to_string(s.hidden)},
-      {"init_range", Exact(s.init_range)},
+      {"init_range", ExactText(s.init_range)},
       {"encoding", EncodingName(s.encoding)},
       {"eval_states", std::to_string(s.eval_states)},
-      {"final_progress_success", Exact(last.success_rate)},
+      {"final_progress_success", ExactText(last.success_rate)},
       {"final_progress_ci95", ci},
-      {"final_progress_mean_kicks", Exact(last.mean_kicks)},
-      {"wall_seconds", Exact(last.seconds)},
+      {"final_progress_mean_kicks", ExactText(last.mean_kicks)},
+      {"wall_seconds", ExactText(last.seconds)},
       {"mdp_settings", DescribeKickMdpSettings(mdp.settings())},
       {"stormer_version", STORMER_VERSION},
   };
@@ -223,8 +210,8 @@ std::string DescribeKickTrainSettings(const KickTrainSettings& s) {
                 KickTaskName(s.speed_class).c_str(), kKickSpeedClasses[s.speed_class],
                 s.speed_class, s.preset.c_str(), static_cast<unsigned long long>(s.seed), s.threads,
                 s.threads == 0 ? " (all cores)" : "", s.cycles, s.trials_per_cycle,
-                Exact(s.learning_rate).c_str(), EncodingName(s.encoding), s.hidden,
-                Exact(s.init_range).c_str(), Exact(s.init_range).c_str(), s.eval_states,
+                ExactText(s.learning_rate).c_str(), EncodingName(s.encoding), s.hidden,
+                ExactText(s.init_range).c_str(), ExactText(s.init_range).c_str(), s.eval_states,
                 s.out.c_str(), s.checkpoint.c_str(), s.resume ? " (resuming)" : "",
                 s.curve_csv.c_str(), s.curve_svg.c_str());
   return buf;
@@ -238,19 +225,21 @@ KickMdpSettings KickTrainMdpSettings(const KickTrainSettings& s) {
 }
 
 std::string DescribeKickMdpSettings(const KickMdpSettings& m) {
-  return "target_speed=" + Exact(m.target_speed) + " speed_tolerance=" + Exact(m.speed_tolerance) +
-         " angle_tolerance_deg=" + Exact(m.angle_tolerance_deg) +
+  return "target_speed=" + ExactText(m.target_speed) +
+         " speed_tolerance=" + ExactText(m.speed_tolerance) +
+         " angle_tolerance_deg=" + ExactText(m.angle_tolerance_deg) +
          " clear_cycles=" + std::to_string(m.clear_cycles) +
-         " clear_margin=" + Exact(m.clear_margin) + " lost_rel_dist=" + Exact(m.lost_rel_dist) +
-         " body_rel_dist=" + Exact(m.body_rel_dist) + " step_cost=" + Exact(m.step_cost) +
+         " clear_margin=" + ExactText(m.clear_margin) +
+         " lost_rel_dist=" + ExactText(m.lost_rel_dist) +
+         " body_rel_dist=" + ExactText(m.body_rel_dist) + " step_cost=" + ExactText(m.step_cost) +
          " max_steps=" + std::to_string(m.max_steps) +
-         " start_ball_speed=" + Exact(m.start_ball_speed) +
+         " start_ball_speed=" + ExactText(m.start_ball_speed) +
          " encoding=" + EncodingName(m.encoding) +
          " exact_final_kick=" + (m.exact_final_kick ? "1" : "0") +
          " exact_kick_bound=" + (m.exact_kick_bound ? "1" : "0") +
          " bound_with_kick_noise=" + (m.bound_with_kick_noise ? "1" : "0") +
-         " bound_power_fraction=" + Exact(m.bound_power_fraction) +
-         " bound_max_rel_dist=" + Exact(m.bound_max_rel_dist);
+         " bound_power_fraction=" + ExactText(m.bound_power_fraction) +
+         " bound_max_rel_dist=" + ExactText(m.bound_max_rel_dist);
 }
 
 rl::RtdpSettings KickTrainRtdpSettings(const KickTrainSettings& s) {
@@ -304,7 +293,7 @@ KickTrainResult TrainKick(const KickTrainSettings& settings, const KickTrainCall
   const uint64_t params_hash = sim::ParamsHash(params);
   if (!KickClassFeasible(params, s.speed_class)) {
     throw KickTrainError(KickTaskName(s.speed_class) + " is not reachable under preset '" +
-                         s.preset + "' (ball_speed_max " + Exact(params.ball_speed_max) +
+                         s.preset + "' (ball_speed_max " + ExactText(params.ball_speed_max) +
                          " m/cycle)");
   }
   if (s.threads > 0) omp_set_num_threads(s.threads);

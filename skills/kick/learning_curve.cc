@@ -2,7 +2,6 @@
 #include "skills/kick/learning_curve.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -10,6 +9,7 @@
 #include <system_error>
 
 #include "librl/binary_io.h"
+#include "skills/kick/text.h"
 
 namespace stormer::skills {
 namespace {
@@ -18,13 +18,6 @@ constexpr char kCsvHeader[] =
     "cycle,updates,seconds,cycle_seconds,n,successes,successes_observed,success_rate,ci_low,"
     "ci_high,rate_observed,mean_kicks,train_success";
 constexpr int kCsvFields = 13;
-
-// Shortest text that reads back as exactly `v`.
-std::string Exact(double v) {
-  char buf[64];
-  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 std::string Fixed(double v, int decimals) {
   char buf[64];
@@ -108,14 +101,14 @@ std::string UpdatesLabel(double v) {
 std::string KickCurveCsv(const std::vector<KickCurvePoint>& curve, bool exact) {
   std::string out = std::string(kCsvHeader) + "\n";
   for (const KickCurvePoint& p : curve) {
-    const auto rate = [&](double v) { return exact ? Exact(v) : Fixed(v, 4); };
-    const auto secs = [&](double v) { return exact ? Exact(v) : Fixed(v, 2); };
+    const auto rate = [&](double v) { return exact ? ExactText(v) : Fixed(v, 4); };
+    const auto secs = [&](double v) { return exact ? ExactText(v) : Fixed(v, 2); };
     out += std::to_string(p.cycle) + "," + std::to_string(p.updates) + "," + secs(p.seconds) + "," +
            secs(p.cycle_seconds) + "," + std::to_string(p.n) + "," + std::to_string(p.successes) +
            "," + std::to_string(p.successes_observed) + "," + rate(p.success_rate) + "," +
            rate(p.ci_low) + "," + rate(p.ci_high) + "," + rate(RateObserved(p)) + "," +
-           (exact ? Exact(p.mean_kicks) : Fixed(p.mean_kicks, 3)) + "," + rate(p.train_success) +
-           "\n";
+           (exact ? ExactText(p.mean_kicks) : Fixed(p.mean_kicks, 3)) + "," +
+           rate(p.train_success) + "\n";
   }
   return out;
 }
