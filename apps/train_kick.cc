@@ -73,6 +73,9 @@ int main(int argc, char** argv) {
   app.add_option("--trials", settings.trials_per_cycle, "trials (start states) per cycle")
       ->capture_default_str();
   app.add_option("--lr", lr_text, "online backprop learning rate")->capture_default_str();
+  app.add_option("--timeout-target", settings.timeout_target,
+                 "target of the state a trial is cut in at t_max (< 0 = off, 1 = as a failure)")
+      ->capture_default_str();
   std::string encoding = "K5";
   app.add_option("--encoding", encoding,
                  "value-net inputs: K5 (one net per class) or K4 (one net per 20-degree sector)")

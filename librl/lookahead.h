@@ -3,6 +3,9 @@
 // S+, 1 on S-, and the value net's output otherwise (c = 0 into S+, 1 into S-, c_step otherwise,
 // so q_a = 0 / 1 / c_step + net). The greedy action is argmin_a q_a, ties broken towards the
 // lowest action index. Option: average q over K noisy successor samples instead of the model.
+// MDPs that price their model successors refine this (mdp.h): a terminal successor costs
+// TerminalCost (e.g. the kick's 1 - P(S+ under kick noise)), J is capped by ValueBound, and a
+// non-terminal successor with FailureRisk r costs r * 1 + (1 - r) * (c_step + J).
 //
 // This is the hot path of RTDP, fitted value iteration, evaluation and the learned skills (the
 // kick has 536 actions). Successors, classifications and features are computed in parallel over
@@ -120,6 +123,8 @@ class Lookahead {
         net_index_[c] = NetIndexOf(*mdp_, out);
         mdp_->Features(out, features_.col(c).data());
         bound_[c] = ValueBoundOf(*mdp_, out);
+        // Noisy samples are real transitions: their failures are already in terminal_.
+        risk_[c] = noisy ? 0.0 : FailureRiskOf(*mdp_, out);
       } else {
         net_index_[c] = -1;
         value_[c] = TerminalCostOf(*mdp_, out, terminal_[c]);
@@ -149,7 +154,13 @@ class Lookahead {
         const int c = a * k + j;
         assert(terminal_[c] != Terminal::kNone ||
                (net_index_[c] >= 0 && net_index_[c] < static_cast<int>(nets.size())));
-        q += BackedUpCost(terminal_[c], value_[c], step_cost, settings_);
+        const double backed = BackedUpCost(terminal_[c], value_[c], step_cost, settings_);
+        if (terminal_[c] == Terminal::kNone && risk_[c] > 0.0) {
+          const double fail = BackedUpCost(Terminal::kFailure, kFailureValue, step_cost, settings_);
+          q += risk_[c] * fail + (1.0 - risk_[c]) * backed;
+        } else {
+          q += backed;
+        }
       }
       q_[a] = noisy ? q / k : q;
       if (q_[a] < best_q_) {
@@ -195,6 +206,7 @@ class Lookahead {
       slot_.resize(candidates);
       value_.resize(candidates);
       bound_.resize(candidates);
+      risk_.resize(candidates);
     }
     const int features = mdp_->NumFeatures();
     if (features_.rows() != features || features_.cols() < candidates) {
@@ -210,6 +222,7 @@ class Lookahead {
   std::vector<State> successors_;
   std::vector<Terminal> terminal_;
   std::vector<double> bound_;  // ValueBoundOf for non-terminal candidates
+  std::vector<double> risk_;   // FailureRiskOf for non-terminal model candidates
   std::vector<int> net_index_;
   std::vector<int> slot_;
   std::vector<double> value_;

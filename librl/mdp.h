@@ -41,6 +41,13 @@
 //                                            MDP knows without a net (e.g. "one exact final kick
 //                                            from success"); lookahead uses min(net, bound).
 //                                            Return 1 (or more) when nothing better is known.
+//   double FailureRisk(const State& s) const;
+//                                            for a non-terminal model successor s = M(s0, a): the
+//                                            probability that the real, noisy transition from
+//                                            (s0, a) ends in S- instead (e.g. kick noise pushing
+//                                            the ball out of the kickable ring). Lookahead then
+//                                            charges q = risk * 1 + (1 - risk) * (c_step + J(s)).
+//                                            Return 0 when the noise cannot matter.
 //
 // Costs: a transition into S+ costs 0, into S- costs 1, otherwise StepCost(); J = 0 on S+ and 1
 // on S- are fixed and never learned. (See LookaheadSettings for the Brainstormers-code variant
@@ -132,6 +139,25 @@ double ValueBoundOf(const M& mdp, const typename M::State& s) {
     (void)mdp;
     (void)s;
     return std::numeric_limits<double>::infinity();
+  }
+}
+
+// An Mdp whose model successors carry the risk of a noisy failure (see FailureRisk above).
+template <typename M>
+concept FailureRiskMdp = Mdp<M> && requires(const M& mdp, const typename M::State& s) {
+  { mdp.FailureRisk(s) } -> std::convertible_to<double>;
+};
+
+// The failure risk of non-terminal model successor *s*: mdp.FailureRisk(s) for a
+// FailureRiskMdp, else 0.
+template <Mdp M>
+double FailureRiskOf(const M& mdp, const typename M::State& s) {
+  if constexpr (FailureRiskMdp<M>) {
+    return mdp.FailureRisk(s);
+  } else {
+    (void)mdp;
+    (void)s;
+    return 0.0;
   }
 }
 

@@ -20,6 +20,8 @@ uint64_t SettingsHash(const RtdpSettings& settings) {
   out.U32(static_cast<uint32_t>(settings.pretrain_epochs));
   out.U32(static_cast<uint32_t>(settings.pretrain_states));
   out.F64(settings.pretrain_target);
+  // Appended only when set, so that checkpoints of runs without it keep their fingerprint.
+  if (settings.timeout_target >= 0.0) out.F64(settings.timeout_target);
   return Fnv1a64(out.bytes());
 }
 

@@ -11,7 +11,8 @@
 //
 // UPDATE is either online (one backprop step on E = (J(s) - y)^2 / 2 per visited state, the 2000
 // default) or cycle-batch (collect every (s, y) of the cycle with the cycle's frozen nets, then E
-// epochs of Rprop on that set). Timeouts just cut the trial (no terminal backup). Optionally the
+// epochs of Rprop on that set). Timeouts just cut the trial (no terminal backup), unless
+// timeout_target is set: then the state the trial was cut in is backed up with it. Optionally the
 // fresh nets are first fitted to output c_step on random start states ("optimistic" initial J).
 //
 // Randomness and determinism: the start state of trial n in cycle c comes from
@@ -64,6 +65,11 @@ struct RtdpSettings {
   int rprop_epochs = 50;      // Cycle-batch mode: Rprop epochs per cycle.
   bool reset_rprop_each_cycle = true;  // Cycle-batch: fresh Rprop step sizes every cycle.
   double target_max = std::numeric_limits<double>::infinity();  // Targets clipped to <= this.
+  // Timeouts: < 0 just cuts the trial (METHODS.md 2). >= 0 also backs up the state the trial was
+  // cut in with this target (e.g. 1, the failure value: evaluation counts a timeout as a
+  // failure). Without it, a greedy policy that dawdles in a region the net values optimistically
+  // never sees the cost of the timeout: its own targets c_step + J stay low.
+  double timeout_target = -1.0;
   LookaheadSettings lookahead;    // Lookahead (model vs noisy samples, terminal convention).
   int pretrain_epochs = 0;        // Optimistic pre-training: Rprop epochs (0 = off).
   int pretrain_states = 2000;     // Optimistic pre-training: random start states used.
@@ -240,11 +246,29 @@ class Rtdp {
     }
   }
 
+  // Backs up state s with target y: online, one backprop step; otherwise a recorded pattern.
+  void Backup(const State& s, double y, bool online, Worker* w, TrialRecord* record) {
+    const int k = NetIndexOf(*mdp_, s);
+    mdp_->Features(s, w->features.data());
+    if (online) {
+      Net& net = nets_[k];
+      w->grad.setZero(net.num_params());
+      w->target(0, 0) = y;
+      net.AccumulateGradient(w->features, w->target, w->grad, &w->ws);
+      backprop_[k].Step(w->grad, net.mutable_params());
+      ++updates_;
+    } else {
+      record->features.insert(record->features.end(), w->features.data(),
+                              w->features.data() + mdp_->NumFeatures());
+    }
+    record->targets.push_back(y);
+    record->nets.push_back(k);
+  }
+
   // Runs one trial. Online: updates the nets after every backup. Otherwise: records patterns.
   void RunTrial(uint64_t trial_seed, bool online, Worker* w, TrialRecord* record) {
     const int max_steps = MaxSteps();
     const int actions = mdp_->NumActions();
-    const int features = mdp_->NumFeatures();
     Rng step_rng(trial_seed, kRtdpStepStream);
     Rng explore_rng(trial_seed, kRtdpExploreStream);
     State s = mdp_->Reset(trial_seed);
@@ -260,22 +284,7 @@ class Rtdp {
       }
       int action =
           w->lookahead.Evaluate(nets_, s, DeriveSeed(trial_seed, static_cast<uint64_t>(t)));
-      const double y = std::min(w->lookahead.best_q(), settings_.target_max);
-      const int k = NetIndexOf(*mdp_, s);
-      mdp_->Features(s, w->features.data());
-      if (online) {
-        Net& net = nets_[k];
-        w->grad.setZero(net.num_params());
-        w->target(0, 0) = y;
-        net.AccumulateGradient(w->features, w->target, w->grad, &w->ws);
-        backprop_[k].Step(w->grad, net.mutable_params());
-        ++updates_;
-      } else {
-        record->features.insert(record->features.end(), w->features.data(),
-                                w->features.data() + features);
-      }
-      record->targets.push_back(y);
-      record->nets.push_back(k);
+      Backup(s, std::min(w->lookahead.best_q(), settings_.target_max), online, w, record);
       if (settings_.epsilon > 0.0 && explore_rng.Bernoulli(settings_.epsilon)) {
         action = explore_rng.UniformInt(actions);
       }
@@ -283,6 +292,10 @@ class Rtdp {
       std::swap(s, next);
       ++record->steps;
       if (t + 1 == max_steps) record->outcome = mdp_->Classify(s);
+    }
+    if (settings_.timeout_target >= 0.0 && record->steps == max_steps &&
+        record->outcome == Terminal::kNone) {
+      Backup(s, std::min(settings_.timeout_target, settings_.target_max), online, w, record);
     }
     record->model_calls = w->lookahead.model_calls() - calls_before;
   }

@@ -133,6 +133,10 @@ void KickMdp::Transition(const State& s, const sim::Command& c, bool noise, uint
   out->terminal = (r > settings_.lost_rel_dist || r < settings_.body_rel_dist)
                       ? rl::Terminal::kFailure
                       : rl::Terminal::kNone;
+  out->failure_risk = 0.0;
+  if (!noise && out->terminal == rl::Terminal::kNone && settings_.failure_risk) {
+    out->failure_risk = NoisyFailureRisk(*out, out->kick_noise, params_.ball_rand * out->u.R());
+  }
 }
 
 namespace {
@@ -158,6 +162,65 @@ const AngleTable& Angles() {
 }
 
 }  // namespace
+
+namespace {
+
+// Fixed quadrature points for the noise of one step: (radius fraction, angle) of the kick noise
+// and of the ball's motion noise, as a 4-D Kronecker sequence (generalised golden ratio), so
+// every action is judged against the same noise sample.
+constexpr int kRiskPoints = 64;
+
+struct RiskTable {
+  double kx[kRiskPoints], ky[kRiskPoints];  // unit-radius kick-noise offsets x radius fraction
+  double mx[kRiskPoints], my[kRiskPoints];  // the same for the motion noise
+  RiskTable() {
+    // The root of x^5 = x + 1 gives the 4-D sequence alpha_i = 1 / g^i.
+    double g = 1.0;
+    for (int i = 0; i < 100; ++i) g = std::pow(1.0 + g, 0.2);
+    double alpha[4];
+    for (int i = 0; i < 4; ++i) alpha[i] = 1.0 / std::pow(g, i + 1);
+    for (int j = 0; j < kRiskPoints; ++j) {
+      double f[4];
+      for (int i = 0; i < 4; ++i) {
+        const double v = 0.5 + alpha[i] * (j + 1);
+        f[i] = v - std::floor(v);
+      }
+      kx[j] = f[0] * std::cos(sim::kTwoPi * f[1]);
+      ky[j] = f[0] * std::sin(sim::kTwoPi * f[1]);
+      mx[j] = f[2] * std::cos(sim::kTwoPi * f[3]);
+      my[j] = f[2] * std::sin(sim::kTwoPi * f[3]);
+    }
+  }
+};
+
+const RiskTable& RiskPoints() {
+  static const RiskTable table;
+  return table;
+}
+
+}  // namespace
+
+double KickMdp::NoisyFailureRisk(const State& next, double kick_noise, double motion_noise) const {
+  const sim::PlayerType& type = next.player.type;
+  const double touch = type.player_size + params_.ball_size;
+  const double d_lo = touch + settings_.body_rel_dist * type.kickable_margin;
+  const double d_hi = touch + settings_.lost_rel_dist * type.kickable_margin;
+  const sim::Vec2 rel = next.ball.pos - next.player.pos;
+  const double d = rel.R();
+  const double reach = kick_noise + motion_noise;
+  if (d - reach >= d_lo && d + reach <= d_hi) return 0.0;
+  // The noise moves the ball's position by the kick's noise plus the motion noise (both are
+  // added to the velocity before the ball moves); the player's position is unaffected.
+  const RiskTable& t = RiskPoints();
+  int fails = 0;
+  for (int j = 0; j < kRiskPoints; ++j) {
+    const double x = rel.x + kick_noise * t.kx[j] + motion_noise * t.mx[j];
+    const double y = rel.y + kick_noise * t.ky[j] + motion_noise * t.my[j];
+    const double d2 = x * x + y * y;
+    if (d2 < d_lo * d_lo || d2 > d_hi * d_hi) ++fails;
+  }
+  return static_cast<double>(fails) / kRiskPoints;
+}
 
 double KickMdp::ValueBound(const State& s) const {
   if (!settings_.exact_kick_bound) return 1.0;
@@ -203,7 +266,10 @@ double KickMdp::KickSuccessProbability(const State& s, const sim::Command& kick,
       const double um = u.R();
       if (um > p.ball_speed_max) u *= p.ball_speed_max / um;
       const double speed = u.R();
-      if (speed >= lo && speed <= hi && u.x > 0.0 && std::fabs(u.y) <= tan_max * u.x) ++hits;
+      if (speed >= lo && speed <= hi && u.x > 0.0 && std::fabs(u.y) <= tan_max * u.x &&
+          IsSuccess(s, u)) {
+        ++hits;
+      }
     }
   }
   return static_cast<double>(hits) / (radii * kQuadratureAngles);

@@ -68,6 +68,11 @@ struct KickMdpSettings {
   // precise model promise of a perfect kick one cycle later invites an optimistic delay trap
   // (measured on the 2.5 class: 64% with the bound against 88% without).
   bool exact_kick_bound = true;
+  // Model successors carry the probability that the noise of the step (kick noise, the ball's
+  // motion noise) ends the episode in S- (rl::FailureRiskMdp): without it the greedy policy
+  // parks the ball at the edge of the ring, where the noisy step loses it (measured on the v19
+  // 2.5 class: 137 of 147 failures were the ball pushed within 0.1 of the body).
+  bool failure_risk = true;
   bool bound_with_kick_noise = false;  // also with kick noise (off: see above)
   double bound_power_fraction = 0.85;  // bound only if the exact kick needs <= this x maxpower
   double bound_max_rel_dist = 0.9;     // ... and the ball's relative distance is <= this
@@ -85,6 +90,7 @@ struct KickState {
   bool success_observed = false;  // S+ also holds for the observed velocity / ball_decay
   double success_cost = 0.0;      // model successors in S+: 1 - P(S+ under kick noise)
   double kick_noise = 0.0;        // max kick-noise radius of the transition into this state
+  double failure_risk = 0.0;      // model successors: P(the noisy transition ends in S-)
 };
 
 /// The 536 grid actions: a = 0..499 kicks (direction index a / 5, power index a % 5), 500..535
@@ -139,6 +145,10 @@ class KickMdp {
   double TerminalCost(const State& s) const {
     return s.terminal == rl::Terminal::kFailure ? 1.0 : s.success_cost;
   }
+  /// For a non-terminal model successor: the probability that the real transition ends in S-
+  /// (the kick noise and the ball's motion noise push the ball out of the kickable ring, or
+  /// too close to the body); see KickFailureRisk.
+  double FailureRisk(const State& s) const { return s.failure_risk; }
   /// An upper bound on J(s) (see KickMdpSettings::exact_kick_bound); 1 when none is known.
   double ValueBound(const State& s) const;
   double StepCost() const { return settings_.step_cost; }
@@ -160,8 +170,8 @@ class KickMdp {
 
   /// The probability that `kick` from s yields S+ under the kick noise (PHYSICS.md §5.6), by a
   /// fixed midpoint quadrature over the noise radius (uniform) and angle (`radii` x 16 points;
-  /// exact accel and speed clamps; the clear path of the noise-free departure velocity is
-  /// assumed). 1 without kick noise.
+  /// exact accel and speed clamps; the whole S+ test, clear path included, at every point).
+  /// 1 without kick noise.
   double KickSuccessProbability(const State& s, const sim::Command& kick, int radii = 8) const;
 
   /// The maximum kick-noise radius max_rand of `command` from s (PHYSICS.md §5.6); 0 for
@@ -179,6 +189,9 @@ class KickMdp {
  private:
   void Transition(const State& s, const sim::Command& c, bool noise, uint64_t seed,
                   State* out) const;
+  // P(S-) of the noisy version of model successor `next`: the ball displaced by kick noise of
+  // radius <= kick_noise and motion noise of radius <= motion_noise (fixed quadrature).
+  double NoisyFailureRisk(const State& next, double kick_noise, double motion_noise) const;
 
   sim::Params params_;
   KickMdpSettings settings_;
@@ -190,5 +203,6 @@ static_assert(rl::Mdp<KickMdp>);
 static_assert(rl::MultiNetMdp<KickMdp>);
 static_assert(rl::TerminalCostMdp<KickMdp>);
 static_assert(rl::ValueBoundMdp<KickMdp>);
+static_assert(rl::FailureRiskMdp<KickMdp>);
 
 }  // namespace stormer::skills

@@ -29,23 +29,48 @@ std::optional<sim::Command> QuickWin(const KickMdp& mdp, const KickState& s, dou
 }
 
 sim::Command BaselineKickPolicy::Act(const KickState& s) {
-  if (const std::optional<sim::Command> win = QuickWin(*mdp_, s)) return *win;
-  // Over the grid: a command that succeeds at once, else the one after which the exact final
-  // kick needs the least power (preparing a two-kick solution, or approaching one).
-  int best = 0;
-  double best_power = std::numeric_limits<double>::infinity();
-  KickState next;
+  // The one-kick solution: the exact final kick now, with its success probability under the
+  // kick noise.
+  double quick_cost = 1.0;
+  const std::optional<sim::Command> win = QuickWin(*mdp_, s, &quick_cost);
+  double best_p = win ? 1.0 - quick_cost : 0.0;
+  // The two-kick solutions over the grid: a command, then the exact final kick from its model
+  // successor, valued by P(the noisy step keeps the ball) x P(that final kick succeeds). A grid
+  // command that succeeds by itself counts with its own success probability.
+  int best = -1;
+  // If no solution exists: the command after which the final kick needs the least power.
+  constexpr double kRiskPenalty = 1000.0;  // power units per unit of risk: risk comes first
+  int approach = 0;
+  double approach_power = std::numeric_limits<double>::infinity();
+  KickState next, final_state;
   for (int a = 0; a < kKickNumActions; ++a) {
     mdp_->Successor(s, a, &next);
-    if (next.terminal == rl::Terminal::kSuccess) return KickActionCommand(a);
     if (next.terminal == rl::Terminal::kFailure) continue;
-    const auto exact = mdp_->ExactFinalKick(next);
-    if (exact && exact->second < best_power) {
-      best_power = exact->second;
+    double p = 0.0;
+    if (next.terminal == rl::Terminal::kSuccess) {
+      p = 1.0 - next.success_cost;
+    } else if (const auto exact = mdp_->ExactFinalKick(next)) {
+      // Approaching: the least power, among the commands least likely to lose the ball.
+      const double score = exact->second + kRiskPenalty * mdp_->FailureRisk(next);
+      if (score < approach_power) {
+        approach_power = score;
+        approach = a;
+      }
+      if (exact->second <= mdp_->params().maxpower) {
+        mdp_->Apply(next, exact->first, false, 0, &final_state);
+        if (final_state.terminal == rl::Terminal::kSuccess) {
+          p = (1.0 - mdp_->FailureRisk(next)) * (1.0 - final_state.success_cost);
+        }
+      }
+    }
+    if (p > best_p) {  // strict: the one-kick solution and lower indices win ties
+      best_p = p;
       best = a;
     }
   }
-  return KickActionCommand(best);
+  if (best >= 0) return KickActionCommand(best);
+  if (win) return *win;
+  return KickActionCommand(approach);
 }
 
 LearnedKickPolicy::LearnedKickPolicy(const KickMdp* mdp, std::vector<rl::Net> nets, bool quick_win,

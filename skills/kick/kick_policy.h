@@ -3,9 +3,12 @@
 // Both start with the Brainstormers' "quick win" (METHODS.md §1.2): if one exact kick
 // (continuous power and direction, computed analytically) turns the ball's velocity into the
 // target velocity and the model says that is a success, take it.
-// - Baseline: otherwise the grid command (of the 536) whose model successor needs the least
-//   kick power for such an exact final kick — the best one- or two-kick analytic solution,
-//   searched over the same command grid, and a greedy step towards one when none exists.
+// - Baseline: the best one- or two-kick analytic solution, searched over the same command grid:
+//   the exact final kick now, or a grid command followed by the exact final kick from its model
+//   successor, whichever has the higher success probability under the noise (the kick noise of
+//   the final kick, and the risk that the first step loses the ball); when no solution exists,
+//   the grid command after which the exact final kick needs the least power (a step towards
+//   one).
 // - Learned: otherwise the greedy one-step lookahead over the 536 commands with the class's
 //   value net (rl::Lookahead).
 #pragma once

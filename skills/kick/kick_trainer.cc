@@ -54,6 +54,7 @@ Metadata CompatibilityKeys(const KickTrainSettings& s) {
       {"init_range", ExactText(s.init_range)},
       {"eval_states", std::to_string(s.eval_states)},
       {"encoding", EncodingName(s.encoding)},
+      {"timeout_target", ExactText(s.timeout_target)},
       {"mdp_settings", DescribeKickMdpSettings(KickTrainMdpSettings(s))},
   };
 }
@@ -114,6 +115,7 @@ rl::NetFile MakeNetFile(const KickTrainSettings& s, const KickMdp& mdp, uint64_t
       {"hidden", std::to_string(s.hidden)},
       {"init_range", ExactText(s.init_range)},
       {"encoding", EncodingName(s.encoding)},
+      {"timeout_target", ExactText(s.timeout_target)},
       {"eval_states", std::to_string(s.eval_states)},
       {"final_progress_success", ExactText(last.success_rate)},
       {"final_progress_ci95", ci},
@@ -175,6 +177,9 @@ KickTrainSettings ResolveKickTrainSettings(const KickTrainSettings& in) {
     throw KickTrainError("init range must be >= 0");
   }
   if (s.eval_states < 1) throw KickTrainError("eval states must be >= 1");
+  if (!std::isfinite(s.timeout_target) || s.timeout_target > 1.0) {
+    throw KickTrainError("timeout target must be <= 1 (< 0 = off)");
+  }
   if (s.threads < 0) throw KickTrainError("threads must be >= 0 (0 = all cores)");
   if (s.out.empty()) s.out = DefaultKickNetName(s.speed_class, s.preset);
   const std::string stem = EndsWith(s.out, ".net") ? s.out.substr(0, s.out.size() - 4) : s.out;
@@ -202,6 +207,7 @@ std::string DescribeKickTrainSettings(const KickTrainSettings& s) {
                 "cycles           %d\n"
                 "trials/cycle     %d\n"
                 "learning rate    %s (online backprop, momentum 0)\n"
+                "timeout target   %s\n"
                 "net              %s inputs -> %d tanh -> 1 logistic, init U[-%s, %s]\n"
                 "progress set     %d held-out starts (set 0)\n"
                 "net file         %s\n"
@@ -210,10 +216,12 @@ std::string DescribeKickTrainSettings(const KickTrainSettings& s) {
                 KickTaskName(s.speed_class).c_str(), kKickSpeedClasses[s.speed_class],
                 s.speed_class, s.preset.c_str(), static_cast<unsigned long long>(s.seed), s.threads,
                 s.threads == 0 ? " (all cores)" : "", s.cycles, s.trials_per_cycle,
-                ExactText(s.learning_rate).c_str(), EncodingName(s.encoding), s.hidden,
-                ExactText(s.init_range).c_str(), ExactText(s.init_range).c_str(), s.eval_states,
-                s.out.c_str(), s.checkpoint.c_str(), s.resume ? " (resuming)" : "",
-                s.curve_csv.c_str(), s.curve_svg.c_str());
+                ExactText(s.learning_rate).c_str(),
+                s.timeout_target < 0.0 ? "off (a trial cut at t_max is not backed up)"
+                                       : ExactText(s.timeout_target).c_str(),
+                EncodingName(s.encoding), s.hidden, ExactText(s.init_range).c_str(),
+                ExactText(s.init_range).c_str(), s.eval_states, s.out.c_str(), s.checkpoint.c_str(),
+                s.resume ? " (resuming)" : "", s.curve_csv.c_str(), s.curve_svg.c_str());
   return buf;
 }
 
@@ -239,7 +247,8 @@ std::string DescribeKickMdpSettings(const KickMdpSettings& m) {
          " exact_kick_bound=" + (m.exact_kick_bound ? "1" : "0") +
          " bound_with_kick_noise=" + (m.bound_with_kick_noise ? "1" : "0") +
          " bound_power_fraction=" + ExactText(m.bound_power_fraction) +
-         " bound_max_rel_dist=" + ExactText(m.bound_max_rel_dist);
+         " bound_max_rel_dist=" + ExactText(m.bound_max_rel_dist) +
+         " failure_risk=" + (m.failure_risk ? "1" : "0");
 }
 
 rl::RtdpSettings KickTrainRtdpSettings(const KickTrainSettings& s) {
@@ -249,6 +258,7 @@ rl::RtdpSettings KickTrainRtdpSettings(const KickTrainSettings& s) {
   r.update = rl::RtdpUpdate::kOnline;
   r.backprop.learning_rate = s.learning_rate;
   r.backprop.momentum = 0.0;
+  r.timeout_target = s.timeout_target;
   return r;
 }
 

@@ -51,6 +51,11 @@ struct KickTrainSettings {
   double init_range = 0.5;      // [resume] initial weights uniform in [-r, r] (METHODS.md §2.1)
   int eval_states = 300;        // [resume] progress-set episodes per cycle (KickTestStarts set 0)
   KickEncoding encoding = KickEncoding::kK5;  // [resume] state encoding of the value nets
+  // [resume] target of the state a trial is cut in at t_max (rl::RtdpSettings::timeout_target):
+  // < 0 = off (METHODS.md 2: just cut), 1 = a timeout is a failure, as the evaluation counts it
+  // (the default: without it a policy that dawdles while its net promises a cheap success never
+  // learns otherwise; measured on v19 3.0, seed 2: 70% timeouts after 15 cycles without it).
+  double timeout_target = 1.0;
   std::string out;         // net file path; "" = DefaultKickNetName(speed_class, preset)
   std::string checkpoint;  // checkpoint path; "" = out + ".ckpt"
   std::string curve_csv;   // learning-curve CSV; "" = out minus ".net" plus ".csv"

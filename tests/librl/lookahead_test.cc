@@ -58,6 +58,45 @@ TEST(Lookahead, QValuesWithTerminalSuccessors) {
   EXPECT_EQ(look.model_calls(), 6);
 }
 
+// The corridor whose model successor in cell 0 carries a 0.25 risk that the real step fails.
+class RiskyCorridor : public Corridor {
+ public:
+  using Corridor::Corridor;
+  double FailureRisk(const State& s) const { return s.pos == 0 ? 0.25 : 0.0; }
+};
+static_assert(FailureRiskMdp<RiskyCorridor>);
+static_assert(!FailureRiskMdp<Corridor>);
+
+TEST(Lookahead, FailureRiskMixesTheFailureIntoQ) {
+  Corridor::Options o;
+  o.length = 4;
+  o.step_cost = 0.05;
+  const RiskyCorridor mdp(o);
+  const std::vector<Net> nets{LinearNet(-0.1, 0.4)};  // J(pos) = 0.4 - 0.1 pos
+  Lookahead<RiskyCorridor> look(&mdp, LookaheadSettings{});
+  look.Evaluate(nets, {1});
+  // left -> 0: 0.25 * 1 + 0.75 * (0.05 + 0.4); stay and right carry no risk.
+  EXPECT_DOUBLE_EQ(look.q()[0], 0.25 * 1.0 + 0.75 * (0.05 + 0.4));
+  EXPECT_DOUBLE_EQ(look.q()[1], 0.05 + 0.3);
+  EXPECT_DOUBLE_EQ(look.q()[2], 0.05 + 0.2);
+  // With the step charged on terminal transitions the failure branch costs 1 + c_step.
+  LookaheadSettings charge;
+  charge.charge_step_on_terminal = true;
+  Lookahead<RiskyCorridor> charged(&mdp, charge);
+  charged.Evaluate(nets, {1});
+  EXPECT_DOUBLE_EQ(charged.q()[0], 0.25 * 1.05 + 0.75 * (0.05 + 0.4));
+  // Noisy samples are real transitions: no risk is added to them.
+  LookaheadSettings noisy;
+  noisy.noisy_samples = 2;
+  Lookahead<RiskyCorridor> sampled(&mdp, noisy);
+  sampled.Evaluate(nets, {1}, 7);
+  for (int j = 0; j < 2; ++j) {
+    if (sampled.successor(0, j).pos != 0) continue;
+    // Both samples moved (success_prob 1): q = c_step + J(0).
+    EXPECT_DOUBLE_EQ(sampled.q()[0], 0.05 + 0.4);
+  }
+}
+
 TEST(Lookahead, TiesGoToTheLowestAction) {
   const Corridor mdp;
   const std::vector<Net> nets{LinearNet(0.0, 0.3)};  // constant J

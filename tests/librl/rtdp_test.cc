@@ -93,6 +93,38 @@ TEST(Rtdp, CycleBatchSolvesTheCorridor) {
   EXPECT_LT(last.train_error, 1e-4);
 }
 
+TEST(Rtdp, TimeoutTargetBacksUpTheStateATrialIsCutIn) {
+  const ScopedThreads threads(1);
+  // Trials of 2 steps: from cells 0..5 (3 or more steps from the goal) every trial times out.
+  Corridor::Options o;
+  o.max_steps = 2;
+  const Corridor mdp(o);
+  for (RtdpUpdate update : {RtdpUpdate::kOnline, RtdpUpdate::kCycleBatch}) {
+    RtdpSettings cut = CorridorSettings(update);
+    RtdpSettings failing = cut;
+    failing.timeout_target = 1.0;
+    EXPECT_NE(SettingsHash(cut), SettingsHash(failing));
+    Rtdp<Corridor> plain(&mdp, mdp.MakeNets(1), cut);
+    Rtdp<Corridor> timed(&mdp, mdp.MakeNets(1), failing);
+    RtdpCycleStats plain_stats, timed_stats;
+    int64_t timeouts = 0;
+    for (int c = 0; c < 30; ++c) {
+      plain_stats = plain.RunCycle();
+      timed_stats = timed.RunCycle();
+      timeouts += timed_stats.timeouts;
+    }
+    EXPECT_GT(timeouts, 0);
+    // Without it every backed-up state is followed by a real step; with it each timeout adds one.
+    EXPECT_EQ(plain.updates(), plain.steps());
+    EXPECT_EQ(timed.updates(), timed.steps() + timeouts);
+    // Cell 2 is the cut state of every trial from cell 0: plain RTDP learns its model
+    // value, the timeout target pulls it towards the failure value.
+    Lookahead<Corridor> look(&mdp, LookaheadSettings{});
+    EXPECT_LT(std::abs(look.Value(plain.nets(), {2}) - mdp.ModelCost(2)), 0.05);
+    EXPECT_GT(look.Value(timed.nets(), {2}), mdp.ModelCost(2) + 0.3);
+  }
+}
+
 TEST(Rtdp, NoisyStepsStillLearnTheModelValues) {
   const ScopedThreads threads(1);
   // Real moves succeed with probability 0.7, but targets use the noise-free model, so J converges

@@ -186,6 +186,56 @@ TEST(KickMdpTest, SuccessProbabilityMatchesMonteCarloOnTheNoisyStep) {
   EXPECT_EQ(checked, 6);
 }
 
+TEST(KickMdpTest, FailureRiskMatchesMonteCarloOnTheNoisyStep) {
+  const KickMdp mdp = Mdp(2.5);
+  int checked = 0, zero_checked = 0;
+  for (uint64_t seed = 1; seed < 5000 && checked < 8; ++seed) {
+    const KickState s = mdp.Reset(seed);
+    for (int a = 0; a < kKickNumActions; a += 7) {
+      KickState model;
+      mdp.Successor(s, a, &model);
+      if (model.terminal != rl::Terminal::kNone) continue;
+      const double risk = mdp.FailureRisk(model);
+      const bool boundary = risk > 0.2 && risk < 0.8;
+      if (!boundary && !(risk == 0.0 && zero_checked < 8)) continue;
+      const sim::Command c = KickActionCommand(a);
+      int fails = 0;
+      const int n = 4000;
+      rl::Rng rng(seed);
+      for (int i = 0; i < n; ++i) {
+        KickState out;
+        mdp.Apply(s, c, true, rng.NextU64(), &out);
+        fails += out.terminal == rl::Terminal::kFailure ? 1 : 0;
+      }
+      const double mc = static_cast<double>(fails) / n;
+      if (risk == 0.0) {
+        // No quadrature point fails: the true risk is at most the tail the 64 points miss.
+        EXPECT_LE(mc, 0.02) << "seed " << seed << " action " << a;
+        ++zero_checked;
+        continue;
+      }
+      // Quadrature error (64 points) plus 4 standard errors of the Monte Carlo estimate.
+      EXPECT_NEAR(risk, mc, 0.06 + 4 * std::sqrt(0.25 / n)) << "seed " << seed << " action " << a;
+      ++checked;
+      break;
+    }
+  }
+  EXPECT_EQ(checked, 8);
+  EXPECT_EQ(zero_checked, 8);
+  // Noisy transitions and terminal model successors carry no risk; switching it off zeroes it.
+  KickMdpSettings off;
+  off.failure_risk = false;
+  const KickMdp plain(sim::Params{}, off);
+  for (uint64_t seed = 1; seed < 50; ++seed) {
+    KickState out;
+    plain.Successor(plain.Reset(seed), 3, &out);
+    EXPECT_EQ(plain.FailureRisk(out), 0.0);
+    rl::Rng rng(seed);
+    mdp.Step(mdp.Reset(seed), 3, &rng, &out);
+    EXPECT_EQ(mdp.FailureRisk(out), 0.0);
+  }
+}
+
 TEST(KickMdpTest, WithoutKickNoiseSuccessIsCertain) {
   sim::Params p;
   p.kick_rand = 0.0;
