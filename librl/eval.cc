@@ -20,7 +20,11 @@ Interval WilsonInterval(int64_t successes, int64_t trials, double z) {
   const double denominator = 1.0 + z2 / n;
   const double centre = (p + z2 / (2.0 * n)) / denominator;
   const double half = z * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / denominator;
-  return Interval{std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // At k = 0 and k = n the bound is exactly 0 or 1 (centre -/+ half cancel only up to rounding:
+  // 300 of 300 gave 0.9999999999999999, and a rate of 1 then fell outside its own interval).
+  const double lo = successes == 0 ? 0.0 : std::max(0.0, centre - half);
+  const double hi = successes == trials ? 1.0 : std::min(1.0, centre + half);
+  return Interval{lo, hi};
 }
 
 void SuccessStats::Add(bool success, int steps) {

@@ -149,10 +149,11 @@ KickBenchReport RunKickBenchmark(const KickBenchSettings& settings) {
   return report;
 }
 
+nlohmann::ordered_json Ci95Json(double lo, double hi) {
+  return {std::floor(lo * 1000.0) / 1000.0, std::ceil(hi * 1000.0) / 1000.0};
+}
+
 nlohmann::ordered_json KickBenchRowJson(const KickBenchRow& row) {
-  // The interval is rounded outwards so that it still contains the rate.
-  const double lo = std::floor(row.ci_low * 1000.0) / 1000.0;
-  const double hi = std::ceil(row.ci_high * 1000.0) / 1000.0;
   const double mean = std::round(row.mean_cycles * 100.0) / 100.0;
   nlohmann::ordered_json j;
   j["task"] = row.task;
@@ -161,7 +162,7 @@ nlohmann::ordered_json KickBenchRowJson(const KickBenchRow& row) {
   j["n"] = row.n;
   j["successes"] = row.successes;
   j["rate"] = row.rate;
-  j["ci95"] = {lo, hi};
+  j["ci95"] = Ci95Json(row.ci_low, row.ci_high);
   j["mean_cycles"] = mean;
   j["rate_observed"] = row.rate_observed;
   return j;

@@ -70,6 +70,10 @@ std::string KickNetPath(const std::string& nets_dir, int speed_class, const std:
 std::vector<rl::Net> LoadKickNets(const std::string& path, const sim::Params& params,
                                   int speed_class, KickEncoding* encoding);
 
+/// A Wilson interval as a JSON pair [lo, hi], rounded outwards to 3 decimals so that it still
+/// contains the rate.
+nlohmann::ordered_json Ci95Json(double lo, double hi);
+
 /// A row from an evaluation result.
 KickBenchRow MakeKickBenchRow(const std::string& task, const std::string& policy,
                               const std::string& preset, const KickEvalResult& result);

@@ -47,6 +47,20 @@ TEST(Wilson, HandComputedValues) {
   EXPECT_THROW(WilsonInterval(-1, 4), std::invalid_argument);
 }
 
+TEST(Wilson, AllOrNoneHaveExactEndpointsAndContainTheRate) {
+  for (int n = 1; n <= 3000; ++n) {
+    EXPECT_EQ(WilsonInterval(n, n).hi, 1.0) << n;
+    EXPECT_EQ(WilsonInterval(0, n).lo, 0.0) << n;
+    for (int k : {1, n / 2, n - 1}) {
+      if (k < 0 || k > n) continue;
+      const Interval i = WilsonInterval(k, n);
+      const double p = static_cast<double>(k) / n;
+      EXPECT_LE(i.lo, p) << k << "/" << n;
+      EXPECT_GE(i.hi, p) << k << "/" << n;
+    }
+  }
+}
+
 TEST(SuccessStats, CountsRateAndMeanSteps) {
   SuccessStats s;
   s.Add(true, 4);

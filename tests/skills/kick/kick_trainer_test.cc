@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -326,6 +327,13 @@ TEST(KickTrainSettingsTest, ResolvesDefaultsAndRejectsBadValues) {
   s.out = "a.net";
   s.curve_csv = "a.net";
   EXPECT_THROW(ResolveKickTrainSettings(s), KickTrainError);
+  s = KickTrainSettings{};
+  s.timeout_target = 1.5;
+  EXPECT_THROW(ResolveKickTrainSettings(s), KickTrainError);
+  s.timeout_target = std::nan("");
+  EXPECT_THROW(ResolveKickTrainSettings(s), KickTrainError);
+  s.timeout_target = -1.0;  // off
+  EXPECT_NO_THROW(ResolveKickTrainSettings(s));
   // ball_speed_max 2.7 under paper: the 3.0 class cannot be trained.
   s = KickTrainSettings{};
   s.speed_class = 3;
