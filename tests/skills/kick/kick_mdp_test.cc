@@ -19,6 +19,19 @@ KickMdp Mdp(double speed, KickEncoding enc = KickEncoding::kK5, sim::Params p = 
   return KickMdp(p, s);
 }
 
+// The fraction of n noisy applications of c from s that end classified `outcome`.
+double NoisyRate(const KickMdp& mdp, const KickState& s, const sim::Command& c,
+                 rl::Terminal outcome, int n, uint64_t seed) {
+  int hits = 0;
+  rl::Rng rng(seed);
+  for (int i = 0; i < n; ++i) {
+    KickState out;
+    mdp.Apply(s, c, true, rng.NextU64(), &out);
+    hits += out.terminal == outcome ? 1 : 0;
+  }
+  return static_cast<double>(hits) / n;
+}
+
 TEST(KickMdpTest, PassesTheMdpConformanceSuite) {
   for (KickEncoding enc : {KickEncoding::kK5, KickEncoding::kK4}) {
     const KickMdp mdp = Mdp(2.5, enc);
@@ -167,17 +180,10 @@ TEST(KickMdpTest, SuccessProbabilityMatchesMonteCarloOnTheNoisyStep) {
       const sim::Command c = KickActionCommand(a);
       const double p = mdp.KickSuccessProbability(s, c);
       if (p < 0.2 || p > 0.8) continue;
-      int hits = 0;
       const int n = 4000;
-      rl::Rng rng(seed);
-      for (int i = 0; i < n; ++i) {
-        KickState out;
-        mdp.Apply(s, c, true, rng.NextU64(), &out);
-        hits += out.terminal == rl::Terminal::kSuccess ? 1 : 0;
-      }
+      const double mc = NoisyRate(mdp, s, c, rl::Terminal::kSuccess, n, seed);
       // Quadrature error plus 4 standard errors of the Monte Carlo estimate.
-      EXPECT_NEAR(p, static_cast<double>(hits) / n, 0.05 + 4 * std::sqrt(0.25 / n))
-          << "seed " << seed << " action " << a;
+      EXPECT_NEAR(p, mc, 0.05 + 4 * std::sqrt(0.25 / n)) << "seed " << seed << " action " << a;
       EXPECT_NEAR(model.success_cost, 1.0 - p, 1e-12);
       ++checked;
       break;
@@ -199,15 +205,8 @@ TEST(KickMdpTest, FailureRiskMatchesMonteCarloOnTheNoisyStep) {
       const bool boundary = risk > 0.2 && risk < 0.8;
       if (!boundary && !(risk == 0.0 && zero_checked < 8)) continue;
       const sim::Command c = KickActionCommand(a);
-      int fails = 0;
       const int n = 4000;
-      rl::Rng rng(seed);
-      for (int i = 0; i < n; ++i) {
-        KickState out;
-        mdp.Apply(s, c, true, rng.NextU64(), &out);
-        fails += out.terminal == rl::Terminal::kFailure ? 1 : 0;
-      }
-      const double mc = static_cast<double>(fails) / n;
+      const double mc = NoisyRate(mdp, s, c, rl::Terminal::kFailure, n, seed);
       if (risk == 0.0) {
         // No quadrature point fails: the true risk is at most the tail the 64 points miss.
         EXPECT_LE(mc, 0.02) << "seed " << seed << " action " << a;

@@ -65,7 +65,7 @@ TEST(KickTrainBenchTest, TrainsToTheTargetAndIsThreadIndependent) {
   EXPECT_EQ(LeftoverScratchDirs(), 0);
 }
 
-TEST(KickTrainBenchTest, AnUnreachableTargetStopsAtMaxCycles) {
+TEST(KickTrainBenchTest, StopsAtMaxCyclesAndKeepsAGivenScratchDirectory) {
   const fs::path dir =
       fs::temp_directory_path() / ("stormer_kick_train_bench_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -74,8 +74,8 @@ TEST(KickTrainBenchTest, AnUnreachableTargetStopsAtMaxCycles) {
   s.max_cycles = 1;
   s.target = 1.0;
   s.scratch_dir = dir.string();
-  // A run with too few trials to be perfect cannot be simulated here, so use a target of 1 and
-  // accept either outcome, but the cycle count must respect max_cycles.
+  // A target of 1 may or may not be met in one cycle; either way the run ends after max_cycles
+  // and `reached` says which.
   const std::vector<KickTrainBenchRow> rows = RunKickTrainBenchmark(s);
   EXPECT_EQ(rows[0].cycles, 1);
   EXPECT_EQ(rows[0].reached, rows[0].rate >= 1.0);
