@@ -174,11 +174,12 @@ struct RiskTable {
   double kx[kRiskPoints], ky[kRiskPoints];  // unit-radius kick-noise offsets x radius fraction
   double mx[kRiskPoints], my[kRiskPoints];  // the same for the motion noise
   RiskTable() {
-    // The root of x^5 = x + 1 gives the 4-D sequence alpha_i = 1 / g^i.
-    double g = 1.0;
-    for (int i = 0; i < 100; ++i) g = std::pow(1.0 + g, 0.2);
+    // g, the real root of x^5 = x + 1, gives the 4-D sequence alpha_i = 1 / g^i (divisions
+    // only, so the table is the same on every IEEE machine).
+    constexpr double g = 1.1673039782614187;
     double alpha[4];
-    for (int i = 0; i < 4; ++i) alpha[i] = 1.0 / std::pow(g, i + 1);
+    double a = 1.0;
+    for (int i = 0; i < 4; ++i) alpha[i] = (a /= g);
     for (int j = 0; j < kRiskPoints; ++j) {
       double f[4];
       for (int i = 0; i < 4; ++i) {
