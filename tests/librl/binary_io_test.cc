@@ -10,14 +10,12 @@
 #include <limits>
 #include <string>
 
+#include "tests/librl/temp_path.h"
+
 namespace stormer::rl {
 namespace {
 
-std::string TempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("librl_binary_io_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
+std::string TempPath(const std::string& name) { return testing::TempPath("binary_io", name); }
 
 TEST(Fnv1a64, KnownAnswers) {
   // Reference values of the FNV-1a 64-bit hash.

@@ -10,15 +10,12 @@
 
 #include "librl/binary_io.h"
 #include "librl/rng.h"
+#include "tests/librl/temp_path.h"
 
 namespace stormer::rl {
 namespace {
 
-std::string TempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("librl_checkpoint_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
+std::string TempPath(const std::string& name) { return testing::TempPath("checkpoint", name); }
 
 TrainerCheckpoint Sample() {
   TrainerCheckpoint c;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "librl/eval.h"
+#include "tests/librl/temp_path.h"
 #include "tests/librl/toy_mdps.h"
 
 namespace stormer::rl {
@@ -21,11 +22,7 @@ using testing::Corridor;
 using testing::PointNav;
 using testing::ScopedThreads;
 
-std::string TempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("librl_fvi_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
+std::string TempPath(const std::string& name) { return testing::TempPath("fvi", name); }
 
 // Corridor nets with all weights 0, so J_old = 0 in loop 1 (value iteration from below).
 std::vector<Net> ZeroNets(const Corridor& mdp) {

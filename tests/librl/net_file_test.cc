@@ -13,15 +13,12 @@
 
 #include "librl/binary_io.h"
 #include "librl/rng.h"
+#include "tests/librl/temp_path.h"
 
 namespace stormer::rl {
 namespace {
 
-std::string TempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("librl_net_file_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
+std::string TempPath(const std::string& name) { return testing::TempPath("net_file", name); }
 
 void WriteRaw(const std::string& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);

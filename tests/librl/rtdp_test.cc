@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "librl/eval.h"
+#include "tests/librl/temp_path.h"
 #include "tests/librl/toy_mdps.h"
 
 namespace stormer::rl {
@@ -22,11 +23,7 @@ using testing::Corridor;
 using testing::PointNav;
 using testing::ScopedThreads;
 
-std::string TempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("librl_rtdp_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
+std::string TempPath(const std::string& name) { return testing::TempPath("rtdp", name); }
 
 // Largest |J(pos) - expected(pos)| over the corridor's cells.
 double MaxError(const Corridor& mdp, const std::vector<Net>& nets, double p) {
