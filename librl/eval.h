@@ -12,6 +12,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <utility>
@@ -28,12 +29,25 @@ namespace stormer::rl {
 struct Interval {
   double lo = 0.0;
   double hi = 1.0;
+  bool operator==(const Interval&) const = default;
 };
 
 // Wilson score interval for *successes* out of *trials* with normal quantile *z* (1.96: 95 %),
 // clamped to [0, 1]. trials == 0 gives [0, 1]. Throws std::invalid_argument unless
 // 0 <= successes <= trials.
 Interval WilsonInterval(int64_t successes, int64_t trials, double z = 1.96);
+
+// The one summary of a set of episodes used everywhere results are reported (trainer progress,
+// learning curves, benchmark rows, training-speed rows): n episodes, how many succeeded, the
+// rate, its Wilson 95 % interval and the mean number of steps of the successful episodes.
+struct SuccessSummary {
+  int64_t n = 0;            // Episodes.
+  int64_t successes = 0;    // Episodes that reached S+.
+  double rate = 0.0;        // successes / n (0 if n == 0).
+  Interval ci95{0.0, 1.0};  // Wilson 95 % interval of rate.
+  double mean_steps = 0.0;  // Mean steps of the successful episodes (0 if none).
+  bool operator==(const SuccessSummary&) const = default;
+};
 
 // Accumulates episode outcomes.
 class SuccessStats {
@@ -50,6 +64,10 @@ class SuccessStats {
   double mean_success_steps() const;
   // Wilson 95 % interval of the rate.
   Interval Wilson(double z = 1.96) const { return WilsonInterval(successes_, n_, z); }
+  // n, successes, rate, Wilson 95 % interval and mean success steps.
+  SuccessSummary Summary() const {
+    return SuccessSummary{n_, successes_, rate(), Wilson(), mean_success_steps()};
+  }
 
  private:
   int64_t n_ = 0;
@@ -92,6 +110,31 @@ struct EvalSettings {
   int max_steps = 0;            // Step limit; 0 takes mdp.MaxSteps().
   LookaheadSettings lookahead;  // Lookahead of the greedy policy.
 };
+
+// Held-out start sets (METHODS.md 7): set *set_id*'s i-th start state is
+// mdp.Reset(HeldOutStartSeed(set_id, i)), generated from seed 20000 + set_id through a stream no
+// trainer draws from (trainers reset from DeriveSeed(train_seed, cycle, trial)), so held-out sets
+// are disjoint from training. By convention set 0 is a trainer's progress set and set 1 the
+// benchmark set; other ids are fresh sets for checking a figure. The noise of held-out episode i
+// is seeded from HeldOutNoiseSeed(i) = 1000000 + i.
+inline constexpr uint64_t kHeldOutSetSeedBase = 20000;
+inline constexpr uint64_t kHeldOutStream = 0x7E57;
+inline constexpr uint64_t kHeldOutNoiseSeedBase = 1000000;
+inline uint64_t HeldOutStartSeed(uint64_t set_id, uint64_t i) {
+  return DeriveSeed(kHeldOutSetSeedBase + set_id, i, kHeldOutStream);
+}
+inline uint64_t HeldOutNoiseSeed(uint64_t i) { return kHeldOutNoiseSeedBase + i; }
+
+// The first *n* start states of held-out set *set_id* (see HeldOutStartSeed).
+template <Mdp M>
+std::vector<typename M::State> HeldOutStarts(const M& mdp, uint64_t set_id, int n) {
+  std::vector<typename M::State> starts;
+  starts.reserve(static_cast<size_t>(std::max(0, n)));
+  for (int i = 0; i < n; ++i) {
+    starts.push_back(mdp.Reset(HeldOutStartSeed(set_id, static_cast<uint64_t>(i))));
+  }
+  return starts;
+}
 
 // Stream id of the evaluation noise generator: episode i steps with Rng(noise_seeds[i], stream).
 inline constexpr uint64_t kEvalStepStream = 0x4556414C;  // "EVAL"

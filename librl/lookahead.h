@@ -195,6 +195,9 @@ class Lookahead {
   // Number of model successors (or noisy samples) computed so far.
   int64_t model_calls() const { return model_calls_; }
   const LookaheadSettings& settings() const { return settings_; }
+  // Points the evaluator at another MDP object of the same type (e.g. one whose goal parameter
+  // changed); buffers are kept and resized on the next call if needed.
+  void set_mdp(const M* mdp) { mdp_ = mdp; }
 
  private:
   void Reserve(int actions, int candidates, int nets) {

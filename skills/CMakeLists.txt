@@ -1,2 +1,3 @@
-# skills: one folder per move, each its own library target.
+# skills: one folder per move, each its own library target, on the shared skills/common layer.
+add_subdirectory(common)
 add_subdirectory(kick)

@@ -70,19 +70,19 @@ std::vector<rl::Net> LoadKickNets(const std::string& path, const sim::Params& pa
 }
 
 KickBenchRow MakeKickBenchRow(const std::string& task, const std::string& policy,
-                              const std::string& preset, const KickEvalResult& r) {
+                              const std::string& preset, const MoveEvalResult& r) {
   KickBenchRow row;
   row.task = task;
   row.policy = policy;
   row.preset = preset;
-  row.n = r.n;
-  row.successes = r.successes;
-  row.successes_observed = r.successes_observed;
-  row.rate = r.rate;
-  row.ci_low = r.ci_low;
-  row.ci_high = r.ci_high;
-  row.mean_cycles = r.mean_cycles;
-  row.rate_observed = r.n > 0 ? static_cast<double>(r.successes_observed) / r.n : 0.0;
+  row.n = static_cast<int>(r.summary.n);
+  row.successes = static_cast<int>(r.summary.successes);
+  row.successes_observed = static_cast<int>(r.secondary);
+  row.rate = r.summary.rate;
+  row.ci_low = r.summary.ci95.lo;
+  row.ci_high = r.summary.ci95.hi;
+  row.mean_cycles = r.summary.mean_steps;
+  row.rate_observed = row.n > 0 ? static_cast<double>(row.successes_observed) / row.n : 0.0;
   return row;
 }
 
@@ -133,7 +133,7 @@ KickBenchReport RunKickBenchmark(const KickBenchSettings& settings) {
     mdp_settings.target_speed = kKickSpeedClasses[job.speed_class];
     mdp_settings.encoding = job.encoding;
     const KickMdp mdp(job.params, mdp_settings);
-    const std::vector<KickState> starts = KickTestStarts(mdp, 1, settings.episodes);
+    const std::vector<KickState> starts = rl::HeldOutStarts(mdp, 1, settings.episodes);
     const std::string task = KickTaskName(job.speed_class);
     if (job.have_net) {
       const LearnedKickPolicy learned(&mdp, job.nets, /*quick_win=*/true);

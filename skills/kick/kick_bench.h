@@ -76,7 +76,7 @@ nlohmann::ordered_json Ci95Json(double lo, double hi);
 
 /// A row from an evaluation result.
 KickBenchRow MakeKickBenchRow(const std::string& task, const std::string& policy,
-                              const std::string& preset, const KickEvalResult& result);
+                              const std::string& preset, const MoveEvalResult& result);
 
 /// Runs the benchmark (see the file comment). Every net is loaded and checked before anything is
 /// evaluated. Throws KickBenchError for a missing net (unless allow_missing), a mismatched net,

@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <span>
 
+#include "libsim/geometry.h"
 #include "libsim/step.h"
+#include "skills/common/noise_quadrature.h"
 
 namespace stormer::skills {
 namespace {
@@ -139,68 +141,6 @@ void KickMdp::Transition(const State& s, const sim::Command& c, bool noise, uint
   }
 }
 
-namespace {
-
-constexpr int kQuadratureAngles = 16;
-
-// cos and sin of the quadrature angles 2 pi (j + 0.5) / 16.
-struct AngleTable {
-  double c[kQuadratureAngles];
-  double s[kQuadratureAngles];
-  AngleTable() {
-    for (int j = 0; j < kQuadratureAngles; ++j) {
-      const double phi = sim::kTwoPi * (j + 0.5) / kQuadratureAngles;
-      c[j] = std::cos(phi);
-      s[j] = std::sin(phi);
-    }
-  }
-};
-
-const AngleTable& Angles() {
-  static const AngleTable table;
-  return table;
-}
-
-}  // namespace
-
-namespace {
-
-// Fixed quadrature points for the noise of one step: (radius fraction, angle) of the kick noise
-// and of the ball's motion noise, as a 4-D Kronecker sequence (generalised golden ratio), so
-// every action is judged against the same noise sample.
-constexpr int kRiskPoints = 64;
-
-struct RiskTable {
-  double kx[kRiskPoints], ky[kRiskPoints];  // unit-radius kick-noise offsets x radius fraction
-  double mx[kRiskPoints], my[kRiskPoints];  // the same for the motion noise
-  RiskTable() {
-    // g, the real root of x^5 = x + 1, gives the 4-D sequence alpha_i = 1 / g^i (divisions
-    // only, so the table is the same on every IEEE machine).
-    constexpr double g = 1.1673039782614187;
-    double alpha[4];
-    double a = 1.0;
-    for (int i = 0; i < 4; ++i) alpha[i] = (a /= g);
-    for (int j = 0; j < kRiskPoints; ++j) {
-      double f[4];
-      for (int i = 0; i < 4; ++i) {
-        const double v = 0.5 + alpha[i] * (j + 1);
-        f[i] = v - std::floor(v);
-      }
-      kx[j] = f[0] * std::cos(sim::kTwoPi * f[1]);
-      ky[j] = f[0] * std::sin(sim::kTwoPi * f[1]);
-      mx[j] = f[2] * std::cos(sim::kTwoPi * f[3]);
-      my[j] = f[2] * std::sin(sim::kTwoPi * f[3]);
-    }
-  }
-};
-
-const RiskTable& RiskPoints() {
-  static const RiskTable table;
-  return table;
-}
-
-}  // namespace
-
 double KickMdp::NoisyFailureRisk(const State& next, double kick_noise, double motion_noise) const {
   const sim::PlayerType& type = next.player.type;
   const double touch = type.player_size + params_.ball_size;
@@ -212,15 +152,15 @@ double KickMdp::NoisyFailureRisk(const State& next, double kick_noise, double mo
   if (d - reach >= d_lo && d + reach <= d_hi) return 0.0;
   // The noise moves the ball's position by the kick's noise plus the motion noise (both are
   // added to the velocity before the ball moves); the player's position is unaffected.
-  const RiskTable& t = RiskPoints();
+  const NoisePairTable& t = NoisePairPoints();
   int fails = 0;
-  for (int j = 0; j < kRiskPoints; ++j) {
+  for (int j = 0; j < kNoisePairPoints; ++j) {
     const double x = rel.x + kick_noise * t.kx[j] + motion_noise * t.mx[j];
     const double y = rel.y + kick_noise * t.ky[j] + motion_noise * t.my[j];
     const double d2 = x * x + y * y;
     if (d2 < d_lo * d_lo || d2 > d_hi * d_hi) ++fails;
   }
-  return static_cast<double>(fails) / kRiskPoints;
+  return static_cast<double>(fails) / kNoisePairPoints;
 }
 
 double KickMdp::ValueBound(const State& s) const {
@@ -255,7 +195,7 @@ double KickMdp::KickSuccessProbability(const State& s, const sim::Command& kick,
   const double lo = std::max(0.0, settings_.target_speed - settings_.speed_tolerance);
   const double hi = settings_.target_speed + settings_.speed_tolerance;
   const double tan_max = std::tan(sim::Deg2Rad(settings_.angle_tolerance_deg));
-  const AngleTable& table = Angles();
+  const QuadratureAngles& table = PolarQuadratureAngles();
   int hits = 0;
   for (int i = 0; i < radii; ++i) {
     const double r = max_rand * (i + 0.5) / radii;
@@ -353,6 +293,30 @@ std::vector<std::string> KickMdp::FeatureNames() const {
             "abs_body_minus_target_plus_180"};
   }
   return {"ball_x_body", "ball_y_body", "ball_vx_body", "ball_vy_body"};
+}
+
+std::vector<double> KickMdp::InputScales() const {
+  std::vector<double> scales;
+  for (const std::string& name : FeatureNames()) {
+    if (name.find("_vx") != std::string::npos || name.find("_vy") != std::string::npos) {
+      scales.push_back(0.5);  // velocity, m/cycle
+    } else if (name.rfind("abs_", 0) == 0 || name.find("angle") != std::string::npos) {
+      scales.push_back(1.0 / sim::kPi);  // angle in [0, pi] rad
+    } else {
+      scales.push_back(1.0);  // position, m
+    }
+  }
+  return scales;
+}
+
+std::optional<sim::Command> KickMdp::Shortcut(const State& s, double* cost) const {
+  const auto exact = ExactFinalKick(s);
+  if (!exact || exact->second > params_.maxpower) return std::nullopt;
+  State next;
+  Apply(s, exact->first, false, 0, &next);
+  if (next.terminal != rl::Terminal::kSuccess) return std::nullopt;
+  if (cost) *cost = next.success_cost;
+  return exact->first;
 }
 
 sim::WorldState KickMdp::ToWorld(const State& s) const {

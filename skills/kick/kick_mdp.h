@@ -24,6 +24,7 @@
 #include "libsim/command.h"
 #include "libsim/params.h"
 #include "libsim/world_state.h"
+#include "skills/common/move_mdp.h"
 
 namespace stormer::skills {
 
@@ -160,6 +161,15 @@ class KickMdp {
 
   /// The names of the features, in order (stored in net files).
   std::vector<std::string> FeatureNames() const;
+  /// Input scale factors (n++ input_scale, METHODS.md 2.1): positions x1 (m), velocities x0.5
+  /// (m/cycle; a kickable ball moves at most ~3 m/cycle), the K5 angle |phi| x 1/pi (rad ->
+  /// [0, 1]), so every input is roughly within [-1.1, 1.1].
+  std::vector<double> InputScales() const;
+
+  /// The Brainstormers' quick win (skills::ShortcutMdp): the exact final kick if it is
+  /// executable (power <= maxpower) and the model classifies its successor as S+; *cost* gets
+  /// its expected cost 1 - P(S+ under kick noise).
+  std::optional<sim::Command> Shortcut(const State& s, double* cost) const;
 
   /// Relative ball distance (d - player_size - ball_size) / kickable_margin.
   double RelativeDistance(const State& s) const;
@@ -204,5 +214,6 @@ static_assert(rl::MultiNetMdp<KickMdp>);
 static_assert(rl::TerminalCostMdp<KickMdp>);
 static_assert(rl::ValueBoundMdp<KickMdp>);
 static_assert(rl::FailureRiskMdp<KickMdp>);
+static_assert(ShortcutMdp<KickMdp>);
 
 }  // namespace stormer::skills

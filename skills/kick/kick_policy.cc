@@ -18,16 +18,6 @@ uint64_t Bits(double v) {
 
 }  // namespace
 
-std::optional<sim::Command> QuickWin(const KickMdp& mdp, const KickState& s, double* cost) {
-  const auto exact = mdp.ExactFinalKick(s);
-  if (!exact || exact->second > mdp.params().maxpower) return std::nullopt;
-  KickState next;
-  mdp.Apply(s, exact->first, false, 0, &next);
-  if (next.terminal != rl::Terminal::kSuccess) return std::nullopt;
-  if (cost) *cost = next.success_cost;
-  return exact->first;
-}
-
 sim::Command BaselineKickPolicy::Act(const KickState& s) {
   // The one-kick solution: the exact final kick now, with its success probability under the
   // kick noise.
@@ -75,33 +65,24 @@ sim::Command BaselineKickPolicy::Act(const KickState& s) {
 
 LearnedKickPolicy::LearnedKickPolicy(const KickMdp* mdp, std::vector<rl::Net> nets, bool quick_win,
                                      int noisy_samples)
-    : mdp_(mdp),
-      nets_(std::move(nets)),
+    : LookaheadPolicy<KickMdp>(mdp, std::move(nets), quick_win,
+                               rl::LookaheadSettings{.noisy_samples = noisy_samples,
+                                                     .min_parallel_candidates = 1 << 30}),
+      mdp_(mdp),
       quick_win_(quick_win),
-      noisy_samples_(noisy_samples),
-      lookahead_(mdp, rl::LookaheadSettings{.noisy_samples = noisy_samples,
-                                            .min_parallel_candidates = 1 << 30}) {
-  rl::CheckValueNets(*mdp_, nets_);
-}
+      noisy_samples_(noisy_samples) {}
 
 sim::Command LearnedKickPolicy::Act(const KickState& s) {
   // Noisy samples are seeded from the state, so the policy stays a function of the state.
-  const uint64_t seed = noisy_samples_ > 0 ? rl::DeriveSeed(static_cast<uint64_t>(s.t),
-                                                            Bits(s.ball.pos.x), Bits(s.ball.pos.y),
-                                                            Bits(s.ball.vel.x) ^ Bits(s.ball.vel.y))
-                                           : 0;
-  const int a = lookahead_.Evaluate(nets_, s, seed);
-  if (quick_win_) {
-    // The quick win when its expected cost beats the lookahead's best q.
-    double cost = 1.0;
-    const std::optional<sim::Command> win = QuickWin(*mdp_, s, &cost);
-    if (win && cost <= lookahead_.best_q()) return *win;
+  if (noisy_samples_ > 0) {
+    set_sample_seed(rl::DeriveSeed(static_cast<uint64_t>(s.t), Bits(s.ball.pos.x),
+                                   Bits(s.ball.pos.y), Bits(s.ball.vel.x) ^ Bits(s.ball.vel.y)));
   }
-  return mdp_->ActionCommand(s, a);
+  return LookaheadPolicy<KickMdp>::Act(s);
 }
 
 std::unique_ptr<KickPolicy> LearnedKickPolicy::Clone() const {
-  return std::make_unique<LearnedKickPolicy>(mdp_, nets_, quick_win_, noisy_samples_);
+  return std::make_unique<LearnedKickPolicy>(mdp_, nets(), quick_win_, noisy_samples_);
 }
 
 }  // namespace stormer::skills

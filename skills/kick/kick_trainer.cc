@@ -326,7 +326,7 @@ KickTrainResult TrainKick(const KickTrainSettings& settings, const KickTrainCall
     result.resumed = true;
   }
 
-  const std::vector<KickState> starts = KickTestStarts(mdp, 0, s.eval_states);
+  const std::vector<KickState> starts = rl::HeldOutStarts(mdp, 0, s.eval_states);
   const double seconds_before = curve.empty() ? 0.0 : curve.back().seconds;
   const Clock::time_point run_start = Clock::now();
   while (rtdp.cycle() < s.cycles) {
@@ -334,17 +334,17 @@ KickTrainResult TrainKick(const KickTrainSettings& settings, const KickTrainCall
     const rl::RtdpCycleStats stats = rtdp.RunCycle();
     // The policy copies the nets; evaluation draws only from its own fixed seeds.
     const LearnedKickPolicy policy(&mdp, rtdp.nets(), /*quick_win=*/true);
-    const KickEvalResult eval = EvaluateKickPolicy(mdp, policy, starts);
+    const MoveEvalResult eval = EvaluateKickPolicy(mdp, policy, starts);
     KickCurvePoint p;
     p.cycle = static_cast<int>(rtdp.cycle());
     p.updates = rtdp.updates();
-    p.n = eval.n;
-    p.successes = eval.successes;
-    p.successes_observed = eval.successes_observed;
-    p.success_rate = eval.rate;
-    p.ci_low = eval.ci_low;
-    p.ci_high = eval.ci_high;
-    p.mean_kicks = eval.mean_cycles;
+    p.n = static_cast<int>(eval.summary.n);
+    p.successes = static_cast<int>(eval.summary.successes);
+    p.successes_observed = static_cast<int>(eval.secondary);
+    p.success_rate = eval.summary.rate;
+    p.ci_low = eval.summary.ci95.lo;
+    p.ci_high = eval.summary.ci95.hi;
+    p.mean_kicks = eval.summary.mean_steps;
     p.train_success = stats.trials > 0 ? static_cast<double>(stats.successes) / stats.trials : 0.0;
     const Clock::time_point now = Clock::now();
     p.cycle_seconds = std::chrono::duration<double>(now - cycle_start).count();

@@ -19,16 +19,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-KickEvalResult Result(int n, int successes, int observed, double mean_cycles) {
-  KickEvalResult r;
-  r.n = n;
-  r.successes = successes;
-  r.successes_observed = observed;
-  r.mean_cycles = mean_cycles;
-  r.rate = n > 0 ? static_cast<double>(successes) / n : 0.0;
-  const rl::Interval ci = rl::WilsonInterval(successes, n);
-  r.ci_low = ci.lo;
-  r.ci_high = ci.hi;
+MoveEvalResult Result(int n, int successes, int observed, double mean_cycles) {
+  MoveEvalResult r;
+  r.summary.n = n;
+  r.summary.successes = successes;
+  r.secondary = observed;
+  r.summary.mean_steps = mean_cycles;
+  r.summary.rate = n > 0 ? static_cast<double>(successes) / n : 0.0;
+  r.summary.ci95 = rl::WilsonInterval(successes, n);
   return r;
 }
 

@@ -38,9 +38,9 @@ TEST(KickPolicyTest, QuickWinIsAModelSuccess) {
 TEST(KickPolicyTest, BaselineBeatsDoingNothingAndPicksGridCommandsOtherwise) {
   const KickMdp mdp = Mdp(2.5);
   BaselineKickPolicy baseline(&mdp);
-  const KickEvalResult r = EvaluateKickPolicy(mdp, baseline, KickTestStarts(mdp, 0, 100));
-  EXPECT_GT(r.rate, 0.5);
-  EXPECT_GE(r.mean_cycles, 1.0);
+  const MoveEvalResult r = EvaluateKickPolicy(mdp, baseline, rl::HeldOutStarts(mdp, 0, 100));
+  EXPECT_GT(r.summary.rate, 0.5);
+  EXPECT_GE(r.summary.mean_steps, 1.0);
 }
 
 TEST(KickPolicyTest, LearnedPolicyWithConstantNetFollowsTheModel) {
@@ -84,20 +84,20 @@ TEST(KickPolicyTest, NoisyLookaheadIsAFunctionOfTheState) {
 TEST(KickEvalTest, SameResultsForAnyThreadCountAndDisjointSets) {
   const KickMdp mdp = Mdp(2.0);
   BaselineKickPolicy baseline(&mdp);
-  const std::vector<KickState> starts = KickTestStarts(mdp, 1, 60);
+  const std::vector<KickState> starts = rl::HeldOutStarts(mdp, 1, 60);
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
-  const KickEvalResult one = EvaluateKickPolicy(mdp, baseline, starts);
+  const MoveEvalResult one = EvaluateKickPolicy(mdp, baseline, starts);
   omp_set_num_threads(2);
-  const KickEvalResult two = EvaluateKickPolicy(mdp, baseline, starts);
+  const MoveEvalResult two = EvaluateKickPolicy(mdp, baseline, starts);
   omp_set_num_threads(threads);
-  EXPECT_EQ(one.successes, two.successes);
-  EXPECT_EQ(one.successes_observed, two.successes_observed);
-  EXPECT_EQ(one.mean_cycles, two.mean_cycles);
-  EXPECT_LE(one.ci_low, one.rate);
-  EXPECT_GE(one.ci_high, one.rate);
+  EXPECT_EQ(one.summary, two.summary);
+  EXPECT_EQ(one.secondary, two.secondary);
+  EXPECT_EQ(one.SuccessFlags(), two.SuccessFlags());
+  EXPECT_LE(one.summary.ci95.lo, one.summary.rate);
+  EXPECT_GE(one.summary.ci95.hi, one.summary.rate);
   // The progress set (0) and the benchmark set (1) differ.
-  const std::vector<KickState> progress = KickTestStarts(mdp, 0, 60);
+  const std::vector<KickState> progress = rl::HeldOutStarts(mdp, 0, 60);
   int same = 0;
   for (size_t i = 0; i < starts.size(); ++i) same += starts[i].ball.pos == progress[i].ball.pos;
   EXPECT_EQ(same, 0);

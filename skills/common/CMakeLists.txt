@@ -1,0 +1,7 @@
+# stormer_skill_common: what every move shares (soccer-generic): the move-MDP contract, the
+# lookahead policy, evaluation on held-out starts, frames, noise quadrature.
+file(GLOB STORMER_SKILL_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(stormer_skill_common STATIC ${STORMER_SKILL_COMMON_SOURCES})
+target_include_directories(stormer_skill_common PUBLIC ${STORMER_ROOT})
+target_link_libraries(stormer_skill_common PUBLIC stormer_sim stormer_rl nlohmann_json::nlohmann_json)
+target_compile_definitions(stormer_skill_common PRIVATE STORMER_VERSION="${PROJECT_VERSION}")
