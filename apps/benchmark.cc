@@ -1,30 +1,27 @@
 // benchmark: prints measured figures.
 // - `--sim` times the simulator (cycles per second for one player and the ball, a noisy 2v2
 //   world on one thread, and a batch of 2v2 worlds on all cores); the default task.
-// - `--skill kick` evaluates the shipped kick nets (data/nets/kick-<speed>-<preset>.net) and the
-//   hand-coded baseline on the held-out benchmark starts (skills/kick/kick_bench.h), per speed
-//   class and preset; `--classes 2.5,3.0 --presets v19` subsets.
-// - `--train kick` times learning: per speed class, seconds from a fresh net to --target success
-//   on the held-out progress set (skills/kick/kick_train_bench.h), under --preset.
-// With --json it prints one JSON array of rows (sim rows first, then skill rows).
+// - `--skill NAME|all` evaluates a move's shipped nets (data/nets/<task>-<preset>.net) against
+//   its hand-coded baseline on held-out starts (--test-set, default 1), per variant and preset
+//   (skills/common/skill_bench.h); `--variants 2.5,3.0 --presets v19` subsets.
+// - `--train NAME|all` times learning: per variant, seconds from a fresh net to the move's target
+//   rate (or --target) on the held-out progress set, under --preset.
+// With --json it prints one JSON array of rows (sim rows first, then skill rows, then training).
 // Exit codes: 0 ok, 2 bad input (flags, preset, a missing or mismatched net file), 1 other.
 #include <omp.h>
 
-#include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "librl/binary_io.h"
+#include "apps/cli.h"
 #include "libsim/bench/sim_bench.h"
 #include "libsim/params.h"
-#include "skills/kick/kick_bench.h"
-#include "skills/kick/kick_train_bench.h"
-#include "skills/kick/kick_trainer.h"
+#include "skills/skill_table.h"
 
 namespace {
 
@@ -38,87 +35,91 @@ std::vector<std::string> SplitList(const std::string& text) {
   return items;
 }
 
+// The skills named by `name` ("all" = every skill).
+std::vector<const stormer::skills::SkillDef*> Skills(const std::string& name) {
+  if (name.empty()) return {};
+  if (name == "all") return stormer::skills::AllSkills();
+  const stormer::skills::SkillDef* def = stormer::skills::FindSkill(name);
+  if (def == nullptr) throw std::invalid_argument("unknown skill '" + name + "'");
+  return {def};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   namespace skills = stormer::skills;
+  namespace apps = stormer::apps;
+  std::vector<std::string> choices = skills::SkillNames();
+  choices.push_back("all");
   CLI::App app{"stormer benchmark: simulator throughput and learned skills"};
   bool sim = false;
   bool json = false;
   std::string preset = "v19";
   std::string skill;
-  std::string classes = "1.0,2.0,2.5,3.0";
+  std::string variants;
   std::string presets = "v19,paper";
   std::string train;
   stormer::sim::SimBenchSettings settings;
-  skills::KickBenchSettings kick;
-  skills::KickTrainBenchSettings train_kick;
+  skills::SkillBenchSettings bench;
+  skills::TrainBenchSettings train_bench;
   app.add_flag("--sim", sim, "measure simulator cycles per second (default task)");
-  app.add_option("--skill", skill, "evaluate a learned skill: kick")
-      ->check(CLI::IsMember({"kick"}));
-  app.add_option("--train", train, "time learning a skill from a fresh net: kick")
-      ->check(CLI::IsMember({"kick"}));
+  app.add_option("--skill", skill, "evaluate a learned skill against its baseline, or all")
+      ->check(CLI::IsMember(choices));
+  app.add_option("--train", train, "time learning a skill from a fresh net, or all")
+      ->check(CLI::IsMember(choices));
   app.add_flag("--json", json, "print one JSON array of result rows");
   app.add_option("--preset", preset, "--sim, --train: parameter preset name or conf file")
       ->capture_default_str();
   app.add_option("--seconds", settings.seconds, "--sim: wall time per measurement (s)")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(0.001, 3600.0))
       ->capture_default_str();
   app.add_option("--threads", settings.threads, "OpenMP threads (0 = all cores)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0, 256))
       ->capture_default_str();
   app.add_option("--batch-worlds", settings.batch_worlds, "--sim: worlds in the batch measurement")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
-  app.add_option("--classes", classes,
-                 "--skill/--train kick: speed classes (1.0,2.0,2.5,3.0 or 0..3)")
+  app.add_option("--variants,--classes", variants,
+                 "--skill/--train: variants, e.g. kick speed classes 1.0,2.5 (default: all)");
+  app.add_option("--target", train_bench.target,
+                 "--train: progress-set rate to reach (default: the skill's target)")
+      ->check(CLI::Range(0.01, 1.0));
+  app.add_option("--max-cycles", train_bench.max_cycles, "--train: learning cycles at most")
+      ->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  app.add_option("--target", train_kick.target, "--train kick: progress-set success to reach")
-      ->check(CLI::Range(0.01, 1.0))
+  app.add_option("--seed", train_bench.seed, "--train: training seed")
+      ->check(CLI::Range(uint64_t{0}, uint64_t{1} << 62))
       ->capture_default_str();
-  app.add_option("--max-cycles", train_kick.max_cycles, "--train kick: learning cycles at most")
-      ->check(CLI::PositiveNumber)
+  app.add_option("--presets", presets, "--skill: presets (names or conf files)")
       ->capture_default_str();
-  app.add_option("--seed", train_kick.seed, "--train kick: training seed")->capture_default_str();
-  app.add_option("--presets", presets, "--skill kick: presets (names or conf files)")
+  app.add_option("--episodes", bench.episodes, "--skill: held-out starts per row")
+      ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
-  app.add_option("--episodes", kick.episodes, "--skill kick: held-out starts per class")
+  app.add_option("--test-set", bench.test_set,
+                 "--skill: held-out start set (1 = the benchmark set; any other id is a fresh "
+                 "set never used in training or progress)")
+      ->check(CLI::Range(uint64_t{0}, uint64_t{1} << 32))
       ->capture_default_str();
-  app.add_option("--nets-dir", kick.nets_dir, "--skill kick: net directory (default data/nets)");
-  app.add_flag("--allow-missing", kick.allow_missing,
-               "--skill kick: skip the learned row of a missing net instead of failing");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;
-  }
+  app.add_option("--nets-dir", bench.nets_dir, "--skill: net directory (default data/nets)");
+  app.add_flag("--allow-missing", bench.allow_missing,
+               "--skill: skip the learned row of a missing net instead of failing");
+  if (const int code = apps::ParseOrExit(app, argc, argv, "benchmark"); code >= 0) return code;
   if (!sim && skill.empty() && train.empty()) sim = true;  // the default task
   if (settings.threads > 0) omp_set_num_threads(settings.threads);
 
-  if (!skill.empty() || !train.empty()) {
-    kick.classes.clear();
-    for (const std::string& c : SplitList(classes)) {
-      const std::optional<int> index = skills::ParseKickSpeedClass(c);
-      if (!index) {
-        std::fprintf(stderr,
-                     "benchmark: --classes: '%s' is not a speed class (1.0, 2.0, 2.5, 3.0 or "
-                     "0..3)\n",
-                     c.c_str());
-        return 2;
-      }
-      kick.classes.push_back(*index);
+  return apps::GuardedRun("benchmark", [&]() {
+    const std::vector<const skills::SkillDef*> bench_skills = Skills(skill);
+    const std::vector<const skills::SkillDef*> train_skills = Skills(train);
+    bench.variants = SplitList(variants);
+    bench.presets = SplitList(presets);
+    train_bench.variants = bench.variants;
+    train_bench.preset = preset;
+    train_bench.threads = settings.threads;
+    if (!bench.variants.empty() && bench_skills.size() + train_skills.size() > 1 &&
+        (bench_skills.size() > 1 || train_skills.size() > 1)) {
+      throw std::invalid_argument("--variants: name one skill, not all");
     }
-    kick.presets = SplitList(presets);
-    train_kick.classes = kick.classes;
-    train_kick.preset = preset;
-    train_kick.threads = settings.threads;
-  }
-
-  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-  try {
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     if (sim) {
       const stormer::sim::Params params = stormer::sim::LoadPreset(preset);
       if (!json) {
@@ -138,49 +139,48 @@ int main(int argc, char** argv) {
                       r.cycles_per_s);
         }
       }
-      if (!json && !skill.empty()) std::printf("\n");
     }
-    if (!skill.empty()) {
-      const skills::KickBenchReport report = skills::RunKickBenchmark(kick);
+    for (const skills::SkillDef* def : bench_skills) {
+      const skills::SkillBenchReport report = skills::RunSkillBenchmark(*def, bench);
       for (const std::string& note : report.notes)
         std::fprintf(stderr, "benchmark: %s\n", note.c_str());
       if (json) {
-        for (const skills::KickBenchRow& r : report.rows) {
-          rows.push_back(skills::KickBenchRowJson(r));
+        for (const skills::SkillBenchRow& r : report.rows) {
+          rows.push_back(skills::SkillBenchRowJson(r));
         }
       } else {
         std::printf(
-            "benchmark --skill kick: %d held-out starts per class (set 1), greedy "
-            "policies, noisy simulator\n%s",
-            kick.episodes, skills::KickBenchTable(report.rows).c_str());
+            "\nbenchmark --skill %s: %d held-out starts per row (set %llu), greedy policies, "
+            "noisy simulator; p McNemar: learned vs baseline, paired\n%s",
+            def->name.c_str(), bench.episodes, static_cast<unsigned long long>(bench.test_set),
+            skills::SkillBenchTable(report.rows).c_str());
       }
+      std::fflush(stdout);
     }
-    if (!train.empty()) {
-      if (!json && (sim || !skill.empty())) std::printf("\n");
+    std::vector<skills::TrainBenchRow> all_train;
+    for (const skills::SkillDef* def : train_skills) {
       if (!json) {
         std::printf(
-            "benchmark --train kick: preset %s, seed %llu, fresh nets until %.3f success on the "
+            "\nbenchmark --train %s: preset %s, seed %llu, fresh nets until %.3f success on the "
             "held-out progress set (set 0), at most %d cycles\n",
-            preset.c_str(), static_cast<unsigned long long>(train_kick.seed), train_kick.target,
-            train_kick.max_cycles);
+            def->name.c_str(), preset.c_str(), static_cast<unsigned long long>(train_bench.seed),
+            train_bench.target > 0.0 ? train_bench.target : def->train_target,
+            train_bench.max_cycles);
       }
-      const auto progress = [&](const std::string& task, const skills::KickCurvePoint& p) {
+      const auto progress = [&](const std::string& task, const stormer::rl::CurvePoint& p) {
         std::fprintf(stderr, "  %s cycle %d: %lld updates, success %.3f, %.1f s\n", task.c_str(),
-                     p.cycle, static_cast<long long>(p.updates), p.success_rate, p.seconds);
+                     p.cycle, static_cast<long long>(p.updates), p.progress.rate, p.seconds);
       };
-      const std::vector<skills::KickTrainBenchRow> train_rows =
-          skills::RunKickTrainBenchmark(train_kick, progress);
-      for (const skills::KickTrainBenchRow& r : train_rows) {
-        if (json) rows.push_back(skills::KickTrainBenchRowJson(r));
+      const std::vector<skills::TrainBenchRow> train_rows =
+          skills::RunTrainBenchmark(*def, train_bench, progress);
+      for (const skills::TrainBenchRow& r : train_rows) {
+        if (json) rows.push_back(skills::TrainBenchRowJson(r));
+        all_train.push_back(r);
       }
-      if (!json) std::printf("%s", skills::KickTrainBenchTable(train_rows).c_str());
+      if (!json) std::printf("%s", skills::TrainBenchTable(train_rows).c_str());
+      std::fflush(stdout);
     }
-  } catch (const std::runtime_error& e) {
-    // Bad input: a preset conf (sim::ParamsError), a net file (rl::FileError), a net that does
-    // not fit (skills::KickBenchError). The message names the file.
-    std::fprintf(stderr, "benchmark: %s\n", e.what());
-    return 2;
-  }
-  if (json) std::cout << rows.dump(1) << "\n";
-  return 0;
+    if (json) std::cout << rows.dump(1) << "\n";
+    return 0;
+  });
 }

@@ -1,3 +1,7 @@
-# skills: one folder per move, each its own library target, on the shared skills/common layer.
+# skills: one folder per move, each its own library target, on the shared skills/common layer;
+# stormer_skills is the table of all of them that the apps dispatch on.
 add_subdirectory(common)
 add_subdirectory(kick)
+add_library(stormer_skills STATIC ${CMAKE_CURRENT_SOURCE_DIR}/skill_table.cc)
+target_include_directories(stormer_skills PUBLIC ${STORMER_ROOT})
+target_link_libraries(stormer_skills PUBLIC stormer_skill_kick)

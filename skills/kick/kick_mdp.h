@@ -193,6 +193,8 @@ class KickMdp {
 
   const sim::Params& params() const { return params_; }
   const KickMdpSettings& settings() const { return settings_; }
+  /// Sets v* (the kick skill serves any requested speed with its class's MDP object).
+  void set_target_speed(double speed) { settings_.target_speed = speed; }
 
   static constexpr int kK4Sectors = 9;  // 20-degree sectors of |target - body| in [0, 180]
 

@@ -3,11 +3,15 @@
 
 #include <stdexcept>
 
-#include "skills/kick/kick_bench.h"
-#include "skills/kick/kick_policy.h"
-#include "skills/kick/kick_trainer.h"
+#include "libsim/geometry.h"
+#include "skills/common/skill_nets.h"
+#include "skills/kick/kick_def.h"
 
 namespace stormer::skills {
+
+KickSkill::Class::Class(const sim::Params& params, KickEncoding encoding, std::vector<rl::Net> nets,
+                        int c)
+    : mdp(params, KickClassMdpSettings(c, encoding)), policy(&mdp, std::move(nets)) {}
 
 KickSkill KickSkill::Load(const sim::Params& params, const std::string& preset_label,
                           const std::string& nets_dir) {
@@ -16,7 +20,12 @@ KickSkill KickSkill::Load(const sim::Params& params, const std::string& preset_l
   for (int c = 0; c < kNumKickSpeedClasses; ++c) {
     encodings[c] = KickEncoding::kK5;
     if (!KickClassFeasible(params, c)) continue;
-    nets[c] = LoadKickNets(KickNetPath(nets_dir, c, preset_label), params, c, &encodings[c]);
+    const std::string task = KickTaskName(c);
+    const std::string path = SkillNetPath(nets_dir, task, preset_label);
+    rl::NetFile file = LoadSkillNetFile(path, params, task);
+    encodings[c] = KickNetEncoding(file, path);
+    CheckSkillNets(file, KickMdp(params, KickClassMdpSettings(c, encodings[c])), path);
+    nets[c] = std::move(file.nets);
   }
   return KickSkill(params, std::move(nets), encodings);
 }
@@ -24,7 +33,12 @@ KickSkill KickSkill::Load(const sim::Params& params, const std::string& preset_l
 KickSkill::KickSkill(const sim::Params& params,
                      std::array<std::vector<rl::Net>, kNumKickSpeedClasses> nets,
                      std::array<KickEncoding, kNumKickSpeedClasses> encodings)
-    : params_(params), nets_(std::move(nets)), encodings_(encodings) {}
+    : params_(params) {
+  for (int c = 0; c < kNumKickSpeedClasses; ++c) {
+    if (nets[c].empty()) continue;
+    classes_[c] = std::make_unique<Class>(params_, encodings[c], std::move(nets[c]), c);
+  }
+}
 
 KickState KickSkill::ToTargetFrame(const sim::WorldState& world, int player,
                                    double direction_rad) const {
@@ -41,18 +55,27 @@ KickState KickSkill::ToTargetFrame(const sim::WorldState& world, int player,
   return s;
 }
 
-sim::Command KickSkill::Command(const sim::WorldState& world, int player, double direction_rad,
-                                double speed) const {
+KickSkill::Class& KickSkill::ClassFor(double speed) {
   const int c = KickSpeedClass(speed);
-  if (nets_[c].empty()) {
-    throw std::invalid_argument("KickSkill: no net for " + KickTaskName(c));
-  }
-  KickMdpSettings settings;
-  settings.target_speed = speed;
-  settings.encoding = encodings_[c];
-  const KickMdp mdp(params_, settings);
-  LearnedKickPolicy policy(&mdp, nets_[c]);
-  return policy.Act(ToTargetFrame(world, player, direction_rad));
+  if (!classes_[c]) throw std::invalid_argument("KickSkill: no net for " + KickTaskName(c));
+  classes_[c]->mdp.set_target_speed(speed);
+  return *classes_[c];
+}
+
+sim::Command KickSkill::Command(const sim::WorldState& world, int player, double direction_rad,
+                                double speed) {
+  Class& k = ClassFor(speed);
+  return k.policy.Act(ToTargetFrame(world, player, direction_rad));
+}
+
+double KickSkill::Value(const sim::WorldState& world, int player, double direction_rad,
+                        double speed) {
+  Class& k = ClassFor(speed);
+  const KickState s = ToTargetFrame(world, player, direction_rad);
+  // A state taken from a world carries no transition verdict: the ball outside the ring is S-.
+  const double r = k.mdp.RelativeDistance(s);
+  if (r > k.mdp.settings().lost_rel_dist || r < k.mdp.settings().body_rel_dist) return 1.0;
+  return k.policy.Value(s);
 }
 
 }  // namespace stormer::skills

@@ -4,17 +4,48 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 
 #include "libsim/step.h"
-#include "skills/kick/kick_bench.h"
+#include "skills/common/skill_nets.h"
+#include "skills/kick/kick_def.h"
 #include "skills/kick/kick_policy.h"
+
+// A counting global allocator (every form, so that sanitizers see matching pairs).
+namespace {
+std::atomic<long> g_allocations{0};
+void* Allocate(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(size == 0 ? 1 : size);
+}
+}  // namespace
+void* operator new(std::size_t size) {
+  if (void* p = Allocate(size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) {
+  if (void* p = Allocate(size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return Allocate(size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return Allocate(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 namespace stormer::skills {
 namespace {
 
-const KickSkill& Skill() {
-  static const KickSkill skill = KickSkill::Load(sim::Params{}, "v19", sim::DataDir() + "/nets");
+long AllocationCount() { return g_allocations.load(std::memory_order_relaxed); }
+
+KickSkill& Skill() {
+  static KickSkill skill = KickSkill::Load(sim::Params{}, "v19", sim::DataDir() + "/nets");
   return skill;
 }
 
@@ -42,10 +73,9 @@ TEST(KickSkillTest, CommandEqualsTheLearnedPolicyInTheTargetFrame) {
   KickMdpSettings settings;
   settings.target_speed = 2.3;
   const KickMdp mdp(p, settings);
-  KickMdpSettings class_settings;
-  class_settings.target_speed = 2.5;  // the 2.5 class covers 2.3
+  // The 2.5 class covers 2.3.
   const std::vector<rl::Net> nets =
-      LoadKickNets(sim::DataDir() + "/nets/kick-2.5-v19.net", p, 2, &class_settings.encoding);
+      LoadSkillNetFile(sim::DataDir() + "/nets/kick-2.5-v19.net", p, "kick-2.5").nets;
   LearnedKickPolicy policy(&mdp, nets);
   const sim::Command expected = policy.Act(Skill().ToTargetFrame(w, 0, sim::Deg2Rad(45)));
   EXPECT_EQ(FormatCommand(c), FormatCommand(expected));
@@ -81,13 +111,41 @@ TEST(KickSkillTest, ShippedNetsKickInAnyDirectionNoiseOff) {
 
 TEST(KickSkillTest, MissingClassIsAnError) {
   std::array<std::vector<rl::Net>, kNumKickSpeedClasses> none;
-  const KickSkill skill(sim::Params{}, none);
+  KickSkill skill(sim::Params{}, none);
   const sim::Params p;
   sim::WorldState w = sim::MakeWorld(p, 1);
   w.AddPlayer(p, sim::Side::kLeft, 1, {0, 0}, 0);
   w.ball.pos = {0.5, 0};
   EXPECT_THROW(skill.Command(w, 0, 0.0, 2.0), std::invalid_argument);
   EXPECT_FALSE(skill.HasClass(1));
+}
+
+TEST(KickSkillTest, CommandAndValueAllocateNothingAfterTheFirstCall) {
+  const sim::Params p;
+  sim::WorldState w = sim::MakeWorld(p, 1);
+  w.AddPlayer(p, sim::Side::kLeft, 1, {3, 4}, sim::Deg2Rad(10));
+  w.ball.pos = {3.6, 4.2};
+  Skill().Command(w, 0, 1.0, 2.5);  // warm up the buffers
+  Skill().Value(w, 0, 1.0, 2.5);
+  const long before = AllocationCount();
+  for (int i = 0; i < 20; ++i) {
+    Skill().Command(w, 0, 1.0 + 0.01 * i, 2.1 + 0.02 * i);  // all in the 2.5 class
+    Skill().Value(w, 0, 1.0 + 0.01 * i, 2.1 + 0.02 * i);
+  }
+  EXPECT_EQ(AllocationCount() - before, 0);
+}
+
+TEST(KickSkillTest, ValueIsTheNetsCostToGo) {
+  const sim::Params p;
+  sim::WorldState w = sim::MakeWorld(p, 1);
+  w.AddPlayer(p, sim::Side::kLeft, 1, {0, 0}, 0.0);
+  w.ball.pos = {0.6, 0.1};
+  const double v = Skill().Value(w, 0, 0.5, 2.5);
+  EXPECT_GT(v, 0.0);
+  EXPECT_LT(v, 1.0);
+  // The ball out of reach: S- costs 1.
+  w.ball.pos = {5.0, 0.0};
+  EXPECT_EQ(Skill().Value(w, 0, 0.5, 2.5), 1.0);
 }
 
 }  // namespace

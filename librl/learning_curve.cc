@@ -1,5 +1,5 @@
 // Learning-curve CSV and SVG; see learning_curve.h.
-#include "skills/kick/learning_curve.h"
+#include "librl/learning_curve.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,26 +7,29 @@
 #include <sstream>
 #include <string_view>
 #include <system_error>
+#include <type_traits>
 
 #include "librl/binary_io.h"
-#include "skills/kick/text.h"
+#include "librl/text.h"
 
-namespace stormer::skills {
+namespace stormer::rl {
 namespace {
 
 constexpr char kCsvHeader[] =
-    "cycle,updates,seconds,cycle_seconds,n,successes,successes_observed,success_rate,ci_low,"
-    "ci_high,rate_observed,mean_kicks,train_success";
-constexpr int kCsvFields = 13;
+    "cycle,updates,seconds,cycle_seconds,n,successes,success_rate,ci_low,ci_high,mean_steps,"
+    "train_success";
+constexpr int kCsvFields = 11;
+
+std::string Header(const std::vector<std::string>& extra_names) {
+  std::string h = kCsvHeader;
+  for (const std::string& name : extra_names) h += "," + name;
+  return h;
+}
 
 std::string Fixed(double v, int decimals) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
-}
-
-double RateObserved(const KickCurvePoint& p) {
-  return p.n > 0 ? static_cast<double>(p.successes_observed) / p.n : 0.0;
 }
 
 std::vector<std::string_view> SplitCommas(std::string_view line) {
@@ -45,8 +48,10 @@ template <typename T>
 T ParseNumber(std::string_view text, const std::string& label, int line, const char* column) {
   T value{};
   const std::from_chars_result r = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || text.empty()) {
-    throw rl::FileError(
+  bool finite = true;
+  if constexpr (std::is_floating_point_v<T>) finite = std::isfinite(value);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || text.empty() || !finite) {
+    throw FileError(
         label, "line " + std::to_string(line) + ": bad " + column + " '" + std::string(text) + "'");
   }
   return value;
@@ -98,68 +103,80 @@ std::string UpdatesLabel(double v) {
 
 }  // namespace
 
-std::string KickCurveCsv(const std::vector<KickCurvePoint>& curve, bool exact) {
-  std::string out = std::string(kCsvHeader) + "\n";
-  for (const KickCurvePoint& p : curve) {
-    const auto rate = [&](double v) { return exact ? ExactText(v) : Fixed(v, 4); };
-    const auto secs = [&](double v) { return exact ? ExactText(v) : Fixed(v, 2); };
+std::string CurveCsv(const std::vector<CurvePoint>& curve,
+                     const std::vector<std::string>& extra_names, bool exact) {
+  std::string out = Header(extra_names) + "\n";
+  const auto rate = [&](double v) { return exact ? ExactText(v) : Fixed(v, 4); };
+  const auto secs = [&](double v) { return exact ? ExactText(v) : Fixed(v, 2); };
+  const auto mean = [&](double v) { return exact ? ExactText(v) : Fixed(v, 3); };
+  for (const CurvePoint& p : curve) {
     out += std::to_string(p.cycle) + "," + std::to_string(p.updates) + "," + secs(p.seconds) + "," +
-           secs(p.cycle_seconds) + "," + std::to_string(p.n) + "," + std::to_string(p.successes) +
-           "," + std::to_string(p.successes_observed) + "," + rate(p.success_rate) + "," +
-           rate(p.ci_low) + "," + rate(p.ci_high) + "," + rate(RateObserved(p)) + "," +
-           (exact ? ExactText(p.mean_kicks) : Fixed(p.mean_kicks, 3)) + "," +
-           rate(p.train_success) + "\n";
+           secs(p.cycle_seconds) + "," + std::to_string(p.progress.n) + "," +
+           std::to_string(p.progress.successes) + "," + rate(p.progress.rate) + "," +
+           rate(p.progress.ci95.lo) + "," + rate(p.progress.ci95.hi) + "," +
+           mean(p.progress.mean_steps) + "," + rate(p.train_success);
+    for (size_t i = 0; i < extra_names.size(); ++i) {
+      out += "," + mean(i < p.extra.size() ? p.extra[i] : 0.0);
+    }
+    out += "\n";
   }
   return out;
 }
 
-std::vector<KickCurvePoint> ParseKickCurveCsv(const std::string& text, const std::string& label) {
-  std::vector<KickCurvePoint> curve;
+std::vector<CurvePoint> ParseCurveCsv(const std::string& text,
+                                      const std::vector<std::string>& extra_names,
+                                      const std::string& label) {
+  std::vector<CurvePoint> curve;
   std::istringstream in(text);
   std::string line;
   int number = 0;
+  const std::string header = Header(extra_names);
+  const int fields = kCsvFields + static_cast<int>(extra_names.size());
   while (std::getline(in, line)) {
     ++number;
     if (number == 1) {
-      if (line != kCsvHeader) {
-        throw rl::FileError(label, "line 1: not a kick learning-curve header: '" + line + "'");
+      if (line != header) {
+        throw FileError(label, "line 1: not a learning-curve header '" + header + "': '" +
+                                   line.substr(0, 200) + "'");
       }
       continue;
     }
     if (line.empty()) continue;
     const std::vector<std::string_view> f = SplitCommas(line);
-    if (static_cast<int>(f.size()) != kCsvFields) {
-      throw rl::FileError(label, "line " + std::to_string(number) + ": " +
-                                     std::to_string(f.size()) + " fields, expected " +
-                                     std::to_string(kCsvFields));
+    if (static_cast<int>(f.size()) != fields) {
+      throw FileError(label, "line " + std::to_string(number) + ": " + std::to_string(f.size()) +
+                                 " fields, expected " + std::to_string(fields));
     }
-    KickCurvePoint p;
+    CurvePoint p;
     p.cycle = ParseNumber<int>(f[0], label, number, "cycle");
     p.updates = ParseNumber<int64_t>(f[1], label, number, "updates");
     p.seconds = ParseNumber<double>(f[2], label, number, "seconds");
     p.cycle_seconds = ParseNumber<double>(f[3], label, number, "cycle_seconds");
-    p.n = ParseNumber<int>(f[4], label, number, "n");
-    p.successes = ParseNumber<int>(f[5], label, number, "successes");
-    p.successes_observed = ParseNumber<int>(f[6], label, number, "successes_observed");
-    p.success_rate = ParseNumber<double>(f[7], label, number, "success_rate");
-    p.ci_low = ParseNumber<double>(f[8], label, number, "ci_low");
-    p.ci_high = ParseNumber<double>(f[9], label, number, "ci_high");
-    // f[10] (rate_observed) is derived from successes_observed / n.
-    ParseNumber<double>(f[10], label, number, "rate_observed");
-    p.mean_kicks = ParseNumber<double>(f[11], label, number, "mean_kicks");
-    p.train_success = ParseNumber<double>(f[12], label, number, "train_success");
-    curve.push_back(p);
+    p.progress.n = ParseNumber<int64_t>(f[4], label, number, "n");
+    p.progress.successes = ParseNumber<int64_t>(f[5], label, number, "successes");
+    p.progress.rate = ParseNumber<double>(f[6], label, number, "success_rate");
+    p.progress.ci95.lo = ParseNumber<double>(f[7], label, number, "ci_low");
+    p.progress.ci95.hi = ParseNumber<double>(f[8], label, number, "ci_high");
+    p.progress.mean_steps = ParseNumber<double>(f[9], label, number, "mean_steps");
+    p.train_success = ParseNumber<double>(f[10], label, number, "train_success");
+    for (size_t i = 0; i < extra_names.size(); ++i) {
+      p.extra.push_back(
+          ParseNumber<double>(f[kCsvFields + i], label, number, extra_names[i].c_str()));
+    }
+    if (p.progress.n < 0 || p.progress.successes < 0 || p.progress.successes > p.progress.n) {
+      throw FileError(label, "line " + std::to_string(number) + ": successes outside 0..n");
+    }
+    curve.push_back(std::move(p));
   }
-  if (number == 0) throw rl::FileError(label, "empty learning curve (no header)");
+  if (number == 0) throw FileError(label, "empty learning curve (no header)");
   return curve;
 }
 
-bool SameCurveIgnoringTiming(const std::vector<KickCurvePoint>& a,
-                             const std::vector<KickCurvePoint>& b) {
+bool SameCurveIgnoringTiming(const std::vector<CurvePoint>& a, const std::vector<CurvePoint>& b) {
   if (a.size() != b.size()) return false;
   for (size_t i = 0; i < a.size(); ++i) {
-    KickCurvePoint x = a[i];
-    KickCurvePoint y = b[i];
+    CurvePoint x = a[i];
+    CurvePoint y = b[i];
     x.seconds = y.seconds = 0.0;
     x.cycle_seconds = y.cycle_seconds = 0.0;
     if (!(x == y)) return false;
@@ -167,13 +184,12 @@ bool SameCurveIgnoringTiming(const std::vector<KickCurvePoint>& a,
   return true;
 }
 
-std::string KickCurveSvg(const std::vector<KickCurvePoint>& curve, const std::string& title,
-                         double reference_rate) {
+std::string CurveSvg(const std::vector<CurvePoint>& curve, const CurvePlot& plot) {
   // Plot area inside the canvas.
   constexpr double kWidth = 720, kHeight = 440;
   constexpr double kLeft = 70, kRight = 690, kTop = 50, kBottom = 380;
   double max_updates = 0.0;
-  for (const KickCurvePoint& p : curve) {
+  for (const CurvePoint& p : curve) {
     max_updates = std::max(max_updates, static_cast<double>(p.updates));
   }
   if (max_updates <= 0.0) max_updates = 1000.0;
@@ -189,7 +205,7 @@ std::string KickCurveSvg(const std::vector<KickCurvePoint>& curve, const std::st
          "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   svg += "<text x=\"" + num(kWidth / 2) + "\" y=\"28\" text-anchor=\"middle\" font-size=\"15\">" +
-         XmlEscape(title) + "</text>\n";
+         XmlEscape(plot.title) + "</text>\n";
 
   // Grid, ticks and tick labels.
   svg += "<g stroke=\"#dddddd\" stroke-width=\"1\">\n";
@@ -225,39 +241,42 @@ std::string KickCurveSvg(const std::vector<KickCurvePoint>& curve, const std::st
            "\" text-anchor=\"middle\">" + UpdatesLabel(u) + "</text>\n";
   }
   svg += "<text x=\"" + num((kLeft + kRight) / 2) + "\" y=\"" + num(kHeight - 18) +
-         "\" text-anchor=\"middle\">updates (backed-up states)</text>\n";
+         "\" text-anchor=\"middle\">" + XmlEscape(plot.x_label) + "</text>\n";
   svg += "<text x=\"18\" y=\"" + num((kTop + kBottom) / 2) + "\" text-anchor=\"middle\" " +
          "transform=\"rotate(-90 18 " + num((kTop + kBottom) / 2) +
          ")\">success rate (held-out starts, Wilson 95% band)</text>\n";
   svg += "</g>\n";
 
-  if (reference_rate > 0.0 && reference_rate <= 1.0) {
+  for (const ReferenceLine& ref : plot.references) {
+    const double reference_rate = ref.rate;
+    if (!(reference_rate > 0.0 && reference_rate <= 1.0)) continue;
     svg += "<line x1=\"" + num(kLeft) + "\" y1=\"" + num(py(reference_rate)) + "\" x2=\"" +
            num(kRight) + "\" y2=\"" + num(py(reference_rate)) +
            "\" stroke=\"#aa3333\" stroke-dasharray=\"6 4\"/>\n";
     svg += "<text x=\"" + num(kRight - 4) + "\" y=\"" + num(py(reference_rate) - 5) +
-           "\" text-anchor=\"end\" fill=\"#aa3333\">" + Fixed(100.0 * reference_rate, 0) +
-           "%</text>\n";
+           "\" text-anchor=\"end\" fill=\"#aa3333\">" +
+           (ref.label.empty() ? Fixed(100.0 * reference_rate, 0) + "%" : XmlEscape(ref.label)) +
+           "</text>\n";
   }
   if (!curve.empty()) {
     // Confidence band: upper edge left to right, lower edge back.
     std::string band;
-    for (const KickCurvePoint& p : curve) {
-      band += num(px(static_cast<double>(p.updates))) + "," + num(py(p.ci_high)) + " ";
+    for (const CurvePoint& p : curve) {
+      band += num(px(static_cast<double>(p.updates))) + "," + num(py(p.progress.ci95.hi)) + " ";
     }
     for (auto it = curve.rbegin(); it != curve.rend(); ++it) {
-      band += num(px(static_cast<double>(it->updates))) + "," + num(py(it->ci_low)) + " ";
+      band += num(px(static_cast<double>(it->updates))) + "," + num(py(it->progress.ci95.lo)) + " ";
     }
     svg += "<polygon points=\"" + band + "\" fill=\"#3366cc\" fill-opacity=\"0.15\"/>\n";
     std::string line;
-    for (const KickCurvePoint& p : curve) {
-      line += num(px(static_cast<double>(p.updates))) + "," + num(py(p.success_rate)) + " ";
+    for (const CurvePoint& p : curve) {
+      line += num(px(static_cast<double>(p.updates))) + "," + num(py(p.progress.rate)) + " ";
     }
     svg += "<polyline points=\"" + line +
            "\" fill=\"none\" stroke=\"#3366cc\" stroke-width=\"2\"/>\n<g fill=\"#3366cc\">\n";
-    for (const KickCurvePoint& p : curve) {
+    for (const CurvePoint& p : curve) {
       svg += "<circle cx=\"" + num(px(static_cast<double>(p.updates))) + "\" cy=\"" +
-             num(py(p.success_rate)) + "\" r=\"2.5\"/>\n";
+             num(py(p.progress.rate)) + "\" r=\"2.5\"/>\n";
     }
     svg += "</g>\n";
   }
@@ -265,4 +284,4 @@ std::string KickCurveSvg(const std::vector<KickCurvePoint>& curve, const std::st
   return svg;
 }
 
-}  // namespace stormer::skills
+}  // namespace stormer::rl

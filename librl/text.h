@@ -1,4 +1,4 @@
-// Small text helpers shared by the kick trainer, its learning curve and the benchmark.
+// Small text helpers: exact numbers and hashes in files and messages.
 #pragma once
 
 #include <charconv>
@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-namespace stormer::skills {
+namespace stormer::rl {
 
 /// The shortest text that reads back as exactly `v`.
 inline std::string ExactText(double v) {
@@ -22,4 +22,4 @@ inline std::string HexText(uint64_t v) {
   return buf;
 }
 
-}  // namespace stormer::skills
+}  // namespace stormer::rl

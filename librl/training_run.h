@@ -1,0 +1,200 @@
+// The training run shared by every trainer (METHODS.md 2, 5, 7): learning cycles of an RTDP or
+// fitted-value-iteration trainer, each followed by the greedy policy's evaluation on the held-out
+// progress set, a learning-curve point, an atomic checkpoint (trainer state, the run's settings
+// and the curve), a progress report and a poll of the stop flag (Ctrl-C); at the end (or on a
+// stop) the net file, the curve CSV and the curve SVG, all written atomically.
+//
+// Resuming loads the checkpoint, refuses one of another kind, other physics (params hash) or
+// other settings (the caller's check, normally rl::CheckSettingsMatch over its settings table),
+// restores the trainer and the curve, and continues: training randomness depends only on
+// (seed, cycle, trial) and evaluation only on its fixed seeds, so a resumed run ends with exactly
+// the weights of an uninterrupted one.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "librl/binary_io.h"
+#include "librl/checkpoint.h"
+#include "librl/eval.h"
+#include "librl/fitted_value_iteration.h"
+#include "librl/learning_curve.h"
+#include "librl/net.h"
+#include "librl/net_file.h"
+#include "librl/rtdp.h"
+#include "librl/settings_table.h"
+
+namespace stormer::rl {
+
+// One learning cycle's report, whatever the trainer.
+struct TrainerCycleReport {
+  int64_t updates = 0;         // States backed up / patterns fitted in this cycle.
+  double train_success = 0.0;  // Fraction of the cycle's training trials ending in S+ (RTDP).
+};
+
+// The trainer adapters: run one cycle, count completed cycles.
+template <Mdp M>
+TrainerCycleReport RunTrainerCycle(Rtdp<M>* rtdp) {
+  const RtdpCycleStats stats = rtdp->RunCycle();
+  return {stats.updates,
+          stats.trials > 0 ? static_cast<double>(stats.successes) / stats.trials : 0.0};
+}
+template <Mdp M>
+int64_t TrainerCycles(const Rtdp<M>& rtdp) {
+  return rtdp.cycle();
+}
+template <Mdp M>
+TrainerCycleReport RunTrainerCycle(FittedValueIteration<M>* fvi) {
+  const FviLoopStats stats = fvi->RunLoop();
+  return {stats.patterns, 0.0};
+}
+template <Mdp M>
+int64_t TrainerCycles(const FittedValueIteration<M>& fvi) {
+  return fvi.loop();
+}
+
+// The evaluation of the current nets on the progress set.
+struct ProgressEvaluation {
+  SuccessSummary summary;
+  std::vector<double> extra;  // Values of the curve's extra columns.
+};
+
+// What a training run needs besides the trainer.
+struct TrainingRunSpec {
+  int cycles = 1;                  // Learning cycles to complete (a resumed run continues).
+  std::string out;                 // Net file path.
+  std::string checkpoint;          // Checkpoint path (written after every cycle).
+  std::string curve_csv;           // Learning-curve CSV path.
+  std::string curve_svg;           // Learning-curve SVG path.
+  bool resume = false;             // Continue from `checkpoint`.
+  std::string kind = "trainer";    // Checkpoint metadata key marking this run's kind.
+  std::string kind_version = "1";  // Its value (layout version).
+  uint64_t params_hash = 0;        // The physics the run trains under (opaque).
+  std::string params_label;        // How to name that physics in messages (a preset).
+  Metadata resume_metadata;        // Stored in the checkpoint (the run's settings).
+  // Checks a checkpoint's metadata against this run's settings; throws (naming the file) if it
+  // may not be resumed. Default: every resume_metadata pair must match.
+  std::function<void(const Metadata&, const std::string& file)> check_resume;
+  std::vector<std::string> extra_columns;  // Extra curve columns (ProgressEvaluation::extra).
+  CurvePlot plot;                          // SVG title, axis label, reference lines.
+};
+
+// Hooks into a run. Both optional.
+struct TrainingCallbacks {
+  // Called after every learning cycle, once its checkpoint is written.
+  std::function<void(const CurvePoint&)> progress;
+  // Polled after every cycle (after the checkpoint): when true the run stops there, writes the
+  // net file and the curve, and returns with stopped = true. Safe to set from a signal handler.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+// What a run did.
+struct TrainingRunResult {
+  bool stopped = false;           // Ended by the stop flag before `cycles`.
+  bool resumed = false;           // Started from a checkpoint.
+  int64_t cycles_done = 0;        // Learning cycles completed (including resumed ones).
+  int64_t updates = 0;            // Updates so far (including resumed ones).
+  std::vector<CurvePoint> curve;  // One point per completed cycle.
+  double wall_seconds = 0.0;      // Wall time, across resumes, s.
+};
+
+// A mismatched checkpoint or an inconsistent one (what() names the file).
+class TrainingRunError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Runs (or resumes) the training; see the file comment. `evaluate` values the nets on the progress
+// set; `net_file` builds the net file from the nets, the curve and whether the run completed.
+// Throws FileError (unreadable or corrupt checkpoint, unwritable output), TrainingRunError or
+// what check_resume throws.
+template <typename Trainer>
+TrainingRunResult RunTraining(
+    Trainer* trainer, const TrainingRunSpec& spec,
+    const std::function<ProgressEvaluation(const std::vector<Net>&)>& evaluate,
+    const std::function<NetFile(const std::vector<Net>&, const std::vector<CurvePoint>&,
+                                bool complete)>& net_file,
+    const TrainingCallbacks& callbacks = {}) {
+  using Clock = std::chrono::steady_clock;
+  TrainingRunResult result;
+  std::vector<CurvePoint>& curve = result.curve;
+  if (spec.resume) {
+    const TrainerCheckpoint ckpt = LoadCheckpoint(spec.checkpoint);
+    const std::string& file = spec.checkpoint;
+    if (MetadataValue(ckpt.metadata, spec.kind) != spec.kind_version) {
+      throw TrainingRunError(file + ": not a " + spec.kind + " checkpoint (no '" + spec.kind +
+                             "' metadata); refusing to resume");
+    }
+    if (ckpt.params_hash != spec.params_hash) {
+      throw TrainingRunError(file + ": written under other physics (preset '" +
+                             MetadataValue(ckpt.metadata, "preset", "?") + "', params hash " +
+                             HexText(ckpt.params_hash) + "), this run uses '" + spec.params_label +
+                             "' (params hash " + HexText(spec.params_hash) +
+                             "); refusing to resume");
+    }
+    if (spec.check_resume) {
+      spec.check_resume(ckpt.metadata, file);
+    } else {
+      for (const auto& [key, value] : spec.resume_metadata) {
+        const std::string stored = MetadataValue(ckpt.metadata, key, "<none>");
+        if (stored != value) {
+          throw TrainingRunError(file + ": written with " + key + " = " + Clip(stored) +
+                                 ", this run has " + key + " = " + Clip(value) +
+                                 "; refusing to resume with other settings");
+        }
+      }
+    }
+    trainer->RestoreCheckpoint(ckpt);
+    curve =
+        ParseCurveCsv(MetadataValue(ckpt.metadata, "curve"), spec.extra_columns, file + " (curve)");
+    if (static_cast<int64_t>(curve.size()) != TrainerCycles(*trainer)) {
+      throw TrainingRunError(file + ": learning curve has " + std::to_string(curve.size()) +
+                             " points for " + std::to_string(TrainerCycles(*trainer)) + " cycles");
+    }
+    result.resumed = true;
+  }
+
+  const double seconds_before = curve.empty() ? 0.0 : curve.back().seconds;
+  const Clock::time_point run_start = Clock::now();
+  while (TrainerCycles(*trainer) < spec.cycles) {
+    const Clock::time_point cycle_start = Clock::now();
+    const TrainerCycleReport report = RunTrainerCycle(trainer);
+    const ProgressEvaluation eval = evaluate(trainer->nets());
+    CurvePoint p;
+    p.cycle = static_cast<int>(TrainerCycles(*trainer));
+    p.updates = (curve.empty() ? 0 : curve.back().updates) + report.updates;
+    p.progress = eval.summary;
+    p.extra = eval.extra;
+    p.train_success = report.train_success;
+    const Clock::time_point now = Clock::now();
+    p.cycle_seconds = std::chrono::duration<double>(now - cycle_start).count();
+    p.seconds = seconds_before + std::chrono::duration<double>(now - run_start).count();
+    curve.push_back(p);
+    Metadata metadata = {{spec.kind, spec.kind_version}};
+    for (const auto& kv : spec.resume_metadata) metadata.push_back(kv);
+    metadata.emplace_back("curve", CurveCsv(curve, spec.extra_columns, /*exact=*/true));
+    trainer->SaveCheckpointFile(spec.checkpoint, spec.params_hash, std::move(metadata));
+    if (callbacks.progress) callbacks.progress(p);
+    if (callbacks.stop != nullptr && callbacks.stop->load() &&
+        TrainerCycles(*trainer) < spec.cycles) {
+      result.stopped = true;
+      break;
+    }
+  }
+
+  SaveNetFile(spec.out, net_file(trainer->nets(), curve, !result.stopped));
+  WriteFileAtomic(spec.curve_csv, CurveCsv(curve, spec.extra_columns));
+  WriteFileAtomic(spec.curve_svg, CurveSvg(curve, spec.plot));
+  result.cycles_done = TrainerCycles(*trainer);
+  result.updates = curve.empty() ? 0 : curve.back().updates;
+  result.wall_seconds = curve.empty() ? 0.0 : curve.back().seconds;
+  return result;
+}
+
+}  // namespace stormer::rl

@@ -1,0 +1,144 @@
+// Skill benchmarks (METHODS.md 2.2 and 7): a move's learned policy (the shipped net) against its
+// hand-coded baseline on the same held-out start states (paired episodes, noisy simulator), per
+// variant and preset: success rate with n and its Wilson 95 % interval, mean cycles of the
+// successful episodes, McNemar's exact paired p-value on learned rows; plus the training-speed
+// benchmark: seconds from a fresh net to a target rate on the progress set.
+//
+// Start states are held-out set `test_set` (default 1, the benchmark set; set 0 is the trainers'
+// progress set, any other id a fresh set never used before), all disjoint from training.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "librl/eval.h"
+#include "librl/learning_curve.h"
+#include "librl/net_file.h"
+#include "libsim/params.h"
+#include "skills/common/move_eval.h"
+#include "skills/common/move_mdp.h"
+#include "skills/common/move_policy.h"
+
+namespace stormer::skills {
+
+/// One benchmark row.
+struct SkillBenchRow {
+  std::string task;                 // "kick-2.5", "intercept"
+  std::string policy;               // "learned" or "baseline"
+  std::string preset;               // preset as given
+  rl::SuccessSummary summary;       // n, successes, rate, Wilson 95 %, mean cycles of successes
+  std::optional<double> p_mcnemar;  // learned rows: exact McNemar p against the baseline
+  std::vector<std::pair<std::string, double>> extras;  // e.g. {"rate_observed", 0.93}
+};
+
+/// Rows and notes (skipped combinations) of a benchmark run.
+struct SkillBenchReport {
+  std::vector<SkillBenchRow> rows;
+  std::vector<std::string> notes;
+};
+
+/// A Wilson interval as a JSON pair [lo, hi], rounded outwards to 3 decimals so that it still
+/// contains the rate.
+nlohmann::ordered_json Ci95Json(const rl::Interval& ci);
+
+/// One row as JSON, keys in this order: task, policy, preset, n, successes, rate (exact), ci95,
+/// mean_cycles (2 decimals), the extras (exact), p_mcnemar (learned rows with a baseline).
+nlohmann::ordered_json SkillBenchRowJson(const SkillBenchRow& row);
+
+/// The rows as a plain-text table with a header line (columns for the extras of the first row).
+std::string SkillBenchTable(const std::vector<SkillBenchRow>& rows);
+
+/// Paired evaluation of a move: `learned` and `baseline` (either may be null) on the same starts.
+/// `secondary_column` (with `secondary`) adds the rate of successes passing the secondary test.
+template <MoveMdp M>
+std::vector<SkillBenchRow> BenchmarkMove(
+    const M& mdp, const std::string& task, const std::string& preset,
+    const MovePolicy<typename M::State>* learned, const MovePolicy<typename M::State>* baseline,
+    const std::vector<typename M::State>& starts,
+    const std::function<bool(const typename M::State&)>& secondary = {},
+    const std::string& secondary_column = "") {
+  std::vector<SkillBenchRow> rows;
+  std::optional<MoveEvalResult> l, b;
+  if (learned) l = EvaluateMovePolicy<M>(mdp, *learned, starts, secondary);
+  if (baseline) b = EvaluateMovePolicy<M>(mdp, *baseline, starts, secondary);
+  const auto row = [&](const MoveEvalResult& r, const std::string& policy) {
+    SkillBenchRow out;
+    out.task = task;
+    out.policy = policy;
+    out.preset = preset;
+    out.summary = r.summary;
+    if (!secondary_column.empty()) {
+      out.extras.emplace_back(
+          secondary_column, r.summary.n > 0 ? static_cast<double>(r.secondary) / r.summary.n : 0.0);
+    }
+    return out;
+  };
+  if (l) {
+    rows.push_back(row(*l, "learned"));
+    if (b) rows.back().p_mcnemar = rl::McNemar(l->SuccessFlags(), b->SuccessFlags()).p_value;
+  }
+  if (b) rows.push_back(row(*b, "baseline"));
+  return rows;
+}
+
+/// Settings of a skill benchmark.
+struct SkillBenchSettings {
+  std::vector<std::string> variants;                    // empty = the skill's benchmark variants
+  std::vector<std::string> presets = {"v19", "paper"};  // preset names or conf paths
+  int episodes = 1000;                                  // held-out starts per row
+  uint64_t test_set = 1;                                // held-out set id (1 = benchmark set)
+  std::string nets_dir;                                 // "" = DataDir()/nets
+  bool allow_missing = false;  // a missing net skips its learned row (with a note), no error
+  bool baseline = true;        // also evaluate the hand-coded baseline
+};
+
+/// One (variant, preset) of a skill benchmark, as handed to the move's benchmark hook.
+struct SkillBenchJob {
+  std::string variant;
+  std::string preset;
+  sim::Params params;
+  std::string net_path;            // where the net is (or would be)
+  std::optional<rl::NetFile> net;  // loaded and checked against the physics and task
+  int episodes = 1000;
+  uint64_t test_set = 1;
+  bool baseline = true;
+};
+
+/// Settings of the training-speed benchmark.
+struct TrainBenchSettings {
+  std::vector<std::string> variants;  // empty = the skill's benchmark variants
+  std::string preset = "v19";         // preset name or conf path
+  double target = 0.0;                // progress-set rate to reach; 0 = the skill's target
+  int max_cycles = 30;                // give up after this many learning cycles
+  uint64_t seed = 1;                  // training seed
+  int threads = 0;                    // OpenMP threads (0 = all)
+  std::string scratch_dir;            // where runs write; "" = a fresh temporary directory
+};
+
+/// One training-speed result.
+struct TrainBenchRow {
+  std::string task;             // "train-kick-2.5"; "train-<skill>-all" for a skill's total
+  std::string preset;           // preset as given
+  int threads = 0;              // OpenMP threads used
+  double target = 0.0;          // the rate to reach
+  bool reached = false;         // reached within max_cycles (a total: every run did)
+  int cycles = 0;               // learning cycles run (a total: summed)
+  int64_t updates = 0;          // updates (a total: summed)
+  double seconds = 0.0;         // wall time to the end of the last cycle run, s (total: summed)
+  rl::SuccessSummary progress;  // progress-set result of the last cycle (a total: the lowest)
+};
+
+/// {"task": "train-kick-2.5", "preset": "v19", "threads": 2, "target": 0.95, "reached": true,
+///  "cycles": 1, "updates": 9876, "seconds": 1.52, "rate": 0.99, "ci95": [0.971, 0.997],
+///  "n": 300}
+nlohmann::ordered_json TrainBenchRowJson(const TrainBenchRow& row);
+
+/// The rows as a text table with a header line.
+std::string TrainBenchTable(const std::vector<TrainBenchRow>& rows);
+
+}  // namespace stormer::skills

@@ -1,0 +1,75 @@
+// A skill's entry in the skill table the apps dispatch on (`train-skill --skill NAME`,
+// `benchmark --skill NAME`, `benchmark --train NAME`): its name and variants, how to name and
+// check a task, the settings of its shipped nets, how to train it and how to benchmark one
+// (variant, preset). Each move provides one SkillDef (skills/<move>/<move>_def.cc); the generic
+// drivers below do the rest, so a new move is one folder plus one line in the table.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "librl/learning_curve.h"
+#include "librl/settings_table.h"
+#include "librl/training_run.h"
+#include "libsim/params.h"
+#include "skills/common/skill_bench.h"
+#include "skills/common/skill_train.h"
+
+namespace stormer::skills {
+
+/// See the file comment.
+struct SkillDef {
+  std::string name;     // "kick", "intercept", ...
+  std::string summary;  // one line for --help
+  // Variants ({""}: none) and the ones benchmarks run by default; the variant's flags.
+  std::vector<std::string> variants = {""};
+  std::vector<std::string> bench_variants = {""};
+  std::string variant_flag = "--variant";
+  // The variant spelled canonically ("2.50" -> "2.5"), or "" if `text` names none.
+  std::function<std::string(const std::string& text)> parse_variant;
+  // The task name of a variant: "kick-2.5", "intercept".
+  std::function<std::string(const std::string& variant)> task;
+  // Why a variant cannot be learned under `params` ("" when it can), e.g. kick 3.0 under paper.
+  std::function<std::string(const sim::Params& params, const std::string& variant)> infeasible;
+  // The settings of the shipped nets (variant and paths aside), and the training-speed target.
+  SkillTrainSettings defaults;
+  double train_target = 0.95;
+  // The move's training hooks for settings `s` (variant, encoding set): its MoveTrainInfo, and
+  // the run itself (rl::RunTraining through TrainMove on the move's MDP).
+  std::function<MoveTrainInfo(const SkillTrainSettings& s)> train_info;
+  std::function<SkillTrainResult(const SkillTrainSettings& s,
+                                 const rl::SettingsTable<SkillTrainSettings>& table,
+                                 const MoveTrainInfo& info, const rl::TrainingCallbacks& callbacks)>
+      train;
+  // Benchmark rows of one (variant, preset): the learned policy (when job.net is set) and the
+  // baseline on held-out set job.test_set.
+  std::function<std::vector<SkillBenchRow>(const SkillBenchJob& job)> benchmark;
+};
+
+/// The settings table of `def` (SkillTrainTable with its variants and encodings).
+rl::SettingsTable<SkillTrainSettings> SkillTable(const SkillDef& def, const SkillTrainSettings& s);
+
+/// def.defaults with skill = def.name and the first variant.
+SkillTrainSettings SkillDefaults(const SkillDef& def);
+
+/// Resolves and checks the settings (variant known and feasible under the preset, paths), then
+/// trains. Throws SkillError, sim::ParamsError, rl::FileError, rl::SettingError,
+/// rl::TrainingRunError; all name the file where there is one.
+SkillTrainResult TrainSkill(const SkillDef& def, const SkillTrainSettings& settings,
+                            const rl::TrainingCallbacks& callbacks = {});
+
+/// Runs the benchmark of `def` over settings.variants x settings.presets. Every net is loaded
+/// and checked (physics, task) before anything is evaluated; a missing net is an error unless
+/// allow_missing; infeasible variants are skipped with a note.
+SkillBenchReport RunSkillBenchmark(const SkillDef& def, const SkillBenchSettings& settings);
+
+/// The training-speed benchmark of `def`: per variant a fresh TrainSkill run with the shipped
+/// nets' settings, stopped after the first cycle whose progress-set rate reaches the target (or
+/// after max_cycles), in a scratch directory removed afterwards; then a "train-<name>-all" total
+/// when there are several variants. `progress` (optional) sees every curve point.
+std::vector<TrainBenchRow> RunTrainBenchmark(
+    const SkillDef& def, const TrainBenchSettings& settings,
+    const std::function<void(const std::string& task, const rl::CurvePoint&)>& progress = {});
+
+}  // namespace stormer::skills

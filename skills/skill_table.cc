@@ -1,0 +1,28 @@
+// The skill table; see skill_table.h.
+#include "skills/skill_table.h"
+
+#include "skills/kick/kick_def.h"
+
+namespace stormer::skills {
+
+const std::vector<const SkillDef*>& AllSkills() {
+  static const std::vector<const SkillDef*> table = {
+      &KickSkillDef(),
+  };
+  return table;
+}
+
+const SkillDef* FindSkill(const std::string& name) {
+  for (const SkillDef* def : AllSkills()) {
+    if (def->name == name) return def;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> SkillNames() {
+  std::vector<std::string> names;
+  for (const SkillDef* def : AllSkills()) names.push_back(def->name);
+  return names;
+}
+
+}  // namespace stormer::skills
