@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,7 +14,10 @@
 #include "librl/settings_table.h"
 #include "librl/training_run.h"
 #include "libsim/params.h"
+#include "skills/common/move_mdp.h"
+#include "skills/common/move_policy.h"
 #include "skills/common/skill_bench.h"
+#include "skills/common/skill_nets.h"
 #include "skills/common/skill_train.h"
 
 namespace stormer::skills {
@@ -46,6 +50,68 @@ struct SkillDef {
   // baseline on held-out set job.test_set.
   std::function<std::vector<SkillBenchRow>(const SkillBenchJob& job)> benchmark;
 };
+
+/// What a move without special needs provides to become a skill-table entry (MakeMoveSkillDef):
+/// its MDP per (physics, variant), its baseline, its settings defaults and target.
+template <MoveMdp M>
+struct MoveSkillSpec {
+  std::string name;                                             // "intercept"
+  std::string summary;                                          // one line
+  std::vector<std::string> variants = {""};                     // e.g. {"0.1", "0.5"}; {""} = none
+  std::vector<std::string> bench_variants = {""};               // the benchmark's default variants
+  std::function<std::string(const std::string& variant)> task;  // default: name (+ "-" variant)
+  std::function<M(const sim::Params& params, const std::string& variant)> make_mdp;
+  std::function<std::unique_ptr<MovePolicy<typename M::State>>(const M* mdp)> make_baseline;
+  std::function<std::string(const M& mdp)> describe_mdp;  // every MDP setting as text
+  SkillTrainSettings defaults;                            // the shipped nets' settings
+  double train_target = 0.95;                             // benchmark --train target
+  std::vector<rl::ReferenceLine> references;              // curve plot lines
+};
+
+/// A skill-table entry from a MoveSkillSpec: TrainMove on make_mdp's MDP, and BenchmarkMove of
+/// the LookaheadPolicy (shortcut on) against make_baseline on the held-out set.
+template <MoveMdp M>
+SkillDef MakeMoveSkillDef(const MoveSkillSpec<M>& spec) {
+  SkillDef d;
+  d.name = spec.name;
+  d.summary = spec.summary;
+  d.variants = spec.variants;
+  d.bench_variants = spec.bench_variants;
+  const std::string name = spec.name;
+  d.task = spec.task ? spec.task
+                     : [name](const std::string& v) { return v.empty() ? name : name + "-" + v; };
+  d.defaults = spec.defaults;
+  d.train_target = spec.train_target;
+  const auto task = d.task;
+  d.train_info = [spec, task](const SkillTrainSettings& s) {
+    MoveTrainInfo info;
+    const std::string variant = s.variant.empty() ? spec.variants.front() : s.variant;
+    info.task = task(variant);
+    info.variants = spec.variants;
+    info.encodings = {""};
+    info.mdp_description = spec.describe_mdp(spec.make_mdp(sim::LoadPreset(s.preset), variant));
+    info.references = spec.references;
+    return info;
+  };
+  d.train = [spec](const SkillTrainSettings& s, const rl::SettingsTable<SkillTrainSettings>& table,
+                   const MoveTrainInfo& info, const rl::TrainingCallbacks& callbacks) {
+    const M mdp = spec.make_mdp(sim::LoadPreset(s.preset), s.variant);
+    return TrainMove(mdp, s, table, info, callbacks);
+  };
+  d.benchmark = [spec, task](const SkillBenchJob& job) {
+    const M mdp = spec.make_mdp(job.params, job.variant);
+    std::unique_ptr<LookaheadPolicy<M>> learned;
+    if (job.net) {
+      CheckSkillNets(*job.net, mdp, job.net_path);
+      learned = std::make_unique<LookaheadPolicy<M>>(&mdp, job.net->nets, /*shortcut=*/true);
+    }
+    std::unique_ptr<MovePolicy<typename M::State>> baseline;
+    if (job.baseline) baseline = spec.make_baseline(&mdp);
+    return BenchmarkMove<M>(mdp, task(job.variant), job.preset, learned.get(), baseline.get(),
+                            rl::HeldOutStarts(mdp, job.test_set, job.episodes));
+  };
+  return d;
+}
 
 /// The settings table of `def` (SkillTrainTable with its variants and encodings).
 rl::SettingsTable<SkillTrainSettings> SkillTable(const SkillDef& def, const SkillTrainSettings& s);
