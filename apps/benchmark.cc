@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   app.add_option("--preset", preset, "--sim, --train: parameter preset name or conf file")
       ->capture_default_str();
   app.add_option("--seconds", settings.seconds, "--sim: wall time per measurement (s)")
-      ->check(CLI::Range(0.001, 3600.0))
+      ->check(apps::FiniteRange(0.001, 3600.0))
       ->capture_default_str();
   app.add_option("--threads", settings.threads, "OpenMP threads (0 = all cores)")
       ->check(CLI::Range(0, 256))
@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
                  "--skill/--train: variants, e.g. kick speed classes 1.0,2.5 (default: all)");
   app.add_option("--target", train_bench.target,
                  "--train: progress-set rate to reach (default: the skill's target)")
-      ->check(CLI::Range(0.01, 1.0));
+      ->check(apps::FiniteRange(0.01, 1.0));
   app.add_option("--max-cycles", train_bench.max_cycles, "--train: learning cycles at most")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();

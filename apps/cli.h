@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -39,6 +40,21 @@ inline int ParseOrExit(CLI::App& app, int argc, char** argv, const char* program
     return 2;
   }
   return -1;
+}
+
+/// A CLI11 check that a number is finite and in [lo, hi] (CLI::Range lets NaN through: every
+/// comparison with NaN is false).
+inline CLI::Validator FiniteRange(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || v < lo || v > hi) {
+          return "Value " + rl::Clip(text) + " is not a finite number in [" + rl::ExactText(lo) +
+                 ", " + rl::ExactText(hi) + "]";
+        }
+        return std::string();
+      },
+      "FINITE in [" + rl::ExactText(lo) + ", " + rl::ExactText(hi) + "]");
 }
 
 /// The flags of a settings table, registered on a CLI11 app; Apply sets the values given.

@@ -1,9 +1,11 @@
 // demo: simulates a short noisy 2v2 episode (every player chases the ball, referee on) and
 // writes it as an .rcg game log for rcssmonitor or soccerwindow2.
+// Exit codes: 0 done, 2 bad input (flags, preset or conf, an unwritable path), 1 other.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 
+#include "apps/cli.h"
 #include "libsim/params.h"
 #include "libsim/rcg_writer.h"
 #include "libsim/scenario.h"
@@ -17,10 +19,10 @@ int main(int argc, char** argv) {
   app.add_option("--preset", preset, "parameter preset name or conf file")->capture_default_str();
   app.add_option("--seed", settings.seed, "world and noise seed")->capture_default_str();
   app.add_option("--cycles", settings.cycles, "cycles to simulate")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
-  try {
+  if (const int code = stormer::apps::ParseOrExit(app, argc, argv, "demo"); code >= 0) return code;
+  return stormer::apps::GuardedRun("demo", [&]() {
     const stormer::sim::Params params = stormer::sim::LoadPreset(preset);
     std::printf("demo: preset %s, seed %llu, %d cycles -> %s\n", preset.c_str(),
                 static_cast<unsigned long long>(settings.seed), settings.cycles, out.c_str());
@@ -30,9 +32,6 @@ int main(int argc, char** argv) {
     writer.Close();
     std::printf("demo: %d cycles, score %d:%d, %d shows written to %s\n", r.cycles, r.goals_l,
                 r.goals_r, writer.shows_written(), out.c_str());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "demo: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }
