@@ -6,6 +6,7 @@
 //   (skills/common/skill_bench.h); `--variants 2.5,3.0 --presets v19` subsets.
 // - `--train NAME|all` times learning: per variant, seconds from a fresh net to the move's target
 //   rate (or --target) on the held-out progress set, under --preset.
+// - `--decide NAME|all` times the learned skills' decisions per second on one core.
 // With --json it prints one JSON array of rows (sim rows first, then skill rows, then training).
 // Exit codes: 0 ok, 2 bad input (flags, preset, a missing or mismatched net file), 1 other.
 #include <omp.h>
@@ -59,6 +60,8 @@ int main(int argc, char** argv) {
   std::string variants;
   std::string presets = "v19,paper";
   std::string train;
+  std::string decide;
+  double decide_seconds = 1.0;
   stormer::sim::SimBenchSettings settings;
   skills::SkillBenchSettings bench;
   skills::TrainBenchSettings train_bench;
@@ -67,6 +70,12 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(choices));
   app.add_option("--train", train, "time learning a skill from a fresh net, or all")
       ->check(CLI::IsMember(choices));
+  app.add_option("--decide", decide,
+                 "time a learned skill's decisions per second on one core, or all")
+      ->check(CLI::IsMember(choices));
+  app.add_option("--decide-seconds", decide_seconds, "--decide: decision time measured per row")
+      ->check(apps::FiniteRange(0.001, 3600.0))
+      ->capture_default_str();
   app.add_flag("--json", json, "print one JSON array of result rows");
   app.add_option("--preset", preset, "--sim, --train: parameter preset name or conf file")
       ->capture_default_str();
@@ -104,12 +113,13 @@ int main(int argc, char** argv) {
   app.add_flag("--allow-missing", bench.allow_missing,
                "--skill: skip the learned row of a missing net instead of failing");
   if (const int code = apps::ParseOrExit(app, argc, argv, "benchmark"); code >= 0) return code;
-  if (!sim && skill.empty() && train.empty()) sim = true;  // the default task
+  if (!sim && skill.empty() && train.empty() && decide.empty()) sim = true;  // the default
   if (settings.threads > 0) omp_set_num_threads(settings.threads);
 
   return apps::GuardedRun("benchmark", [&]() {
     const std::vector<const skills::SkillDef*> bench_skills = Skills(skill);
     const std::vector<const skills::SkillDef*> train_skills = Skills(train);
+    const std::vector<const skills::SkillDef*> decide_skills = Skills(decide);
     bench.variants = SplitList(variants);
     bench.presets = SplitList(presets);
     train_bench.variants = bench.variants;
@@ -154,6 +164,30 @@ int main(int argc, char** argv) {
             "noisy simulator; p McNemar: learned vs baseline, paired\n%s",
             def->name.c_str(), bench.episodes, static_cast<unsigned long long>(bench.test_set),
             skills::SkillBenchTable(report.rows).c_str());
+      }
+      std::fflush(stdout);
+    }
+    if (!decide_skills.empty()) {
+      std::vector<skills::DecideRow> decide_rows;
+      omp_set_num_threads(1);  // decisions per second per core
+      for (const skills::SkillDef* def : decide_skills) {
+        std::vector<std::string> notes;
+        for (skills::DecideRow& r :
+             skills::RunDecideBenchmark(*def, bench, decide_seconds, &notes)) {
+          decide_rows.push_back(std::move(r));
+        }
+        for (const std::string& note : notes) std::fprintf(stderr, "benchmark: %s\n", note.c_str());
+      }
+      omp_set_num_threads(settings.threads > 0 ? settings.threads : omp_get_num_procs());
+      for (const skills::DecideRow& r : decide_rows) {
+        if (json) rows.push_back(skills::DecideRowJson(r));
+      }
+      if (!json) {
+        std::printf(
+            "\nbenchmark --decide: learned skill decisions (Command) per second on one "
+            "core, from held-out episodes (set %llu), preset %s\n%s",
+            static_cast<unsigned long long>(bench.test_set), bench.presets.front().c_str(),
+            skills::DecideTable(decide_rows).c_str());
       }
       std::fflush(stdout);
     }

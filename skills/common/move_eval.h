@@ -42,8 +42,8 @@ struct MoveEvalResult {
 
 /// Runs one episode of `policy` from `start`.
 template <MoveMdp M>
-MoveEpisode RunMoveEpisode(const M& mdp, MovePolicy<typename M::State>* policy,
-                           typename M::State s, uint64_t noise_seed,
+MoveEpisode RunMoveEpisode(const M& mdp, MovePolicy<typename M::State>* policy, typename M::State s,
+                           uint64_t noise_seed,
                            const std::function<bool(const typename M::State&)>& secondary = {}) {
   MoveEpisode e;
   rl::Rng noise(noise_seed);

@@ -36,9 +36,9 @@ namespace stormer::skills {
 
 /// See the file comment.
 template <typename M>
-concept MoveMdp = rl::Mdp<M> && requires(const M& mdp, const typename M::State& s,
-                                         const sim::Command& c, typename M::State* out, int a,
-                                         uint64_t seed, bool noise) {
+concept MoveMdp = rl::Mdp<M> &&
+    requires(const M& mdp, const typename M::State& s, const sim::Command& c,
+             typename M::State* out, int a, uint64_t seed, bool noise) {
   { mdp.ActionCommand(s, a) } -> std::same_as<sim::Command>;
   { mdp.Apply(s, c, noise, seed, out) } -> std::same_as<void>;
   { mdp.FeatureNames() } -> std::convertible_to<std::vector<std::string>>;
@@ -48,8 +48,8 @@ concept MoveMdp = rl::Mdp<M> && requires(const M& mdp, const typename M::State& 
 
 /// A move MDP with an analytic shortcut command (see the file comment).
 template <typename M>
-concept ShortcutMdp = MoveMdp<M> && requires(const M& mdp, const typename M::State& s,
-                                             double* cost) {
+concept ShortcutMdp = MoveMdp<M> &&
+    requires(const M& mdp, const typename M::State& s, double* cost) {
   { mdp.Shortcut(s, cost) } -> std::same_as<std::optional<sim::Command>>;
 };
 

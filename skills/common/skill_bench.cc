@@ -91,4 +91,29 @@ std::string TrainBenchTable(const std::vector<TrainBenchRow>& rows) {
   return out;
 }
 
+nlohmann::ordered_json DecideRowJson(const DecideRow& row) {
+  nlohmann::ordered_json j;
+  j["task"] = row.task;
+  j["preset"] = row.preset;
+  j["threads"] = row.threads;
+  j["decisions"] = row.decisions;
+  j["seconds"] = std::round(row.seconds * 1000.0) / 1000.0;
+  j["decisions_per_s"] = std::round(row.decisions_per_s);
+  return j;
+}
+
+std::string DecideTable(const std::vector<DecideRow>& rows) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%-24s %-8s %7s %10s %9s %14s\n", "task", "preset", "threads",
+                "decisions", "seconds", "decisions/s");
+  std::string out = buf;
+  for (const DecideRow& r : rows) {
+    std::snprintf(buf, sizeof buf, "%-24s %-8s %7d %10lld %9.3f %14.0f\n", r.task.c_str(),
+                  r.preset.c_str(), r.threads, static_cast<long long>(r.decisions), r.seconds,
+                  r.decisions_per_s);
+    out += buf;
+  }
+  return out;
+}
+
 }  // namespace stormer::skills

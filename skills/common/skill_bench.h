@@ -8,6 +8,7 @@
 // progress set, any other id a fresh set never used before), all disjoint from training.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -85,6 +86,50 @@ std::vector<SkillBenchRow> BenchmarkMove(
   if (b) rows.push_back(row(*b, "baseline"));
   return rows;
 }
+
+/// Decision speed of a move's learned policy (skill decisions per second).
+struct DecideRow {
+  std::string task;       // "decide-kick-2.5", "decide-intercept"
+  std::string preset;     // preset as given
+  int threads = 1;        // always one: the figure is per core
+  int64_t decisions = 0;  // decisions timed
+  double seconds = 0.0;   // their total wall time, s
+  double decisions_per_s = 0.0;
+};
+
+/// Times `policy`'s Act on the states of noisy episodes from `starts` (in order, repeated) until
+/// at least `seconds` of decisions have been timed (at least one episode). One thread.
+template <MoveMdp M>
+DecideRow MeasureDecisions(const M& mdp, MovePolicy<typename M::State>* policy,
+                           const std::vector<typename M::State>& starts, double seconds) {
+  using Clock = std::chrono::steady_clock;
+  DecideRow row;
+  Clock::duration spent{};
+  typename M::State next;
+  for (size_t i = 0; !starts.empty(); i = (i + 1) % starts.size()) {
+    rl::Rng noise(rl::HeldOutNoiseSeed(i));
+    typename M::State s = starts[i];
+    for (int t = 0; t < mdp.MaxSteps() && mdp.Classify(s) == rl::Terminal::kNone; ++t) {
+      const Clock::time_point t0 = Clock::now();
+      const sim::Command c = policy->Act(s);
+      spent += Clock::now() - t0;
+      ++row.decisions;
+      mdp.Apply(s, c, true, noise.NextU64(), &next);
+      s = next;
+    }
+    if (std::chrono::duration<double>(spent).count() >= seconds) break;
+  }
+  row.seconds = std::chrono::duration<double>(spent).count();
+  row.decisions_per_s = row.seconds > 0.0 ? row.decisions / row.seconds : 0.0;
+  return row;
+}
+
+/// {"task": "decide-kick-2.5", "preset": "v19", "threads": 1, "decisions": ...,
+///  "seconds": ..., "decisions_per_s": ...}
+nlohmann::ordered_json DecideRowJson(const DecideRow& row);
+
+/// The rows as a text table with a header line.
+std::string DecideTable(const std::vector<DecideRow>& rows);
 
 /// Settings of a skill benchmark.
 struct SkillBenchSettings {

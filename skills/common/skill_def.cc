@@ -4,6 +4,7 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <system_error>
@@ -90,7 +91,12 @@ SkillTrainResult TrainSkill(const SkillDef& def, const SkillTrainSettings& setti
   return def.train(s, SkillTrainTable(info, def.variant_flag), info, callbacks);
 }
 
-SkillBenchReport RunSkillBenchmark(const SkillDef& def, const SkillBenchSettings& settings) {
+namespace {
+
+// The (variant, preset) jobs of a benchmark, every net loaded and checked; notes for skipped
+// ones.
+std::vector<SkillBenchJob> BenchJobs(const SkillDef& def, const SkillBenchSettings& settings,
+                                     std::vector<std::string>* notes) {
   std::vector<std::string> variants =
       settings.variants.empty() ? def.bench_variants : settings.variants;
   for (std::string& v : variants) v = Canonical(def, v);
@@ -132,10 +138,30 @@ SkillBenchReport RunSkillBenchmark(const SkillDef& def, const SkillBenchSettings
       jobs.push_back(std::move(job));
     }
   }
-  for (const SkillBenchJob& job : jobs) {
+  for (std::string& note : report.notes) notes->push_back(std::move(note));
+  return jobs;
+}
+
+}  // namespace
+
+SkillBenchReport RunSkillBenchmark(const SkillDef& def, const SkillBenchSettings& settings) {
+  SkillBenchReport report;
+  for (const SkillBenchJob& job : BenchJobs(def, settings, &report.notes)) {
     for (SkillBenchRow& row : def.benchmark(job)) report.rows.push_back(std::move(row));
   }
   return report;
+}
+
+std::vector<DecideRow> RunDecideBenchmark(const SkillDef& def, const SkillBenchSettings& settings,
+                                          double seconds, std::vector<std::string>* notes) {
+  SkillBenchSettings one = settings;
+  one.presets.resize(std::min<size_t>(one.presets.size(), 1));
+  std::vector<DecideRow> rows;
+  for (const SkillBenchJob& job : BenchJobs(def, one, notes)) {
+    if (!job.net || !def.decide) continue;
+    rows.push_back(def.decide(job, seconds));
+  }
+  return rows;
 }
 
 std::vector<TrainBenchRow> RunTrainBenchmark(

@@ -49,6 +49,9 @@ struct SkillDef {
   // Benchmark rows of one (variant, preset): the learned policy (when job.net is set) and the
   // baseline on held-out set job.test_set.
   std::function<std::vector<SkillBenchRow>(const SkillBenchJob& job)> benchmark;
+  // Decisions per second of the learned policy (job.net set) from held-out set job.test_set
+  // episodes, timed for at least `seconds`.
+  std::function<DecideRow(const SkillBenchJob& job, double seconds)> decide;
 };
 
 /// What a move without special needs provides to become a skill-table entry (MakeMoveSkillDef):
@@ -110,6 +113,16 @@ SkillDef MakeMoveSkillDef(const MoveSkillSpec<M>& spec) {
     return BenchmarkMove<M>(mdp, task(job.variant), job.preset, learned.get(), baseline.get(),
                             rl::HeldOutStarts(mdp, job.test_set, job.episodes));
   };
+  d.decide = [spec, task](const SkillBenchJob& job, double seconds) {
+    const M mdp = spec.make_mdp(job.params, job.variant);
+    CheckSkillNets(*job.net, mdp, job.net_path);
+    LookaheadPolicy<M> learned(&mdp, job.net->nets, /*shortcut=*/true);
+    DecideRow row =
+        MeasureDecisions<M>(mdp, &learned, rl::HeldOutStarts(mdp, job.test_set, 100), seconds);
+    row.task = "decide-" + task(job.variant);
+    row.preset = job.preset;
+    return row;
+  };
   return d;
 }
 
@@ -124,6 +137,11 @@ SkillTrainSettings SkillDefaults(const SkillDef& def);
 /// rl::TrainingRunError; all name the file where there is one.
 SkillTrainResult TrainSkill(const SkillDef& def, const SkillTrainSettings& settings,
                             const rl::TrainingCallbacks& callbacks = {});
+
+/// Decision speed of `def`'s shipped nets, per variant under settings.presets.front(); variants
+/// without a net are skipped with a note when allow_missing, else an error.
+std::vector<DecideRow> RunDecideBenchmark(const SkillDef& def, const SkillBenchSettings& settings,
+                                          double seconds, std::vector<std::string>* notes);
 
 /// Runs the benchmark of `def` over settings.variants x settings.presets. Every net is loaded
 /// and checked (physics, task) before anything is evaluated; a missing net is an error unless

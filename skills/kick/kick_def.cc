@@ -68,6 +68,18 @@ std::vector<SkillBenchRow> Benchmark(const SkillBenchJob& job) {
       [](const KickState& k) { return k.success_observed; }, "rate_observed");
 }
 
+DecideRow Decide(const SkillBenchJob& job, double seconds) {
+  const int c = ClassOf(job.variant);
+  const KickMdp mdp(job.params, KickClassMdpSettings(c, KickNetEncoding(*job.net, job.net_path)));
+  CheckSkillNets(*job.net, mdp, job.net_path);
+  LearnedKickPolicy learned(&mdp, job.net->nets, /*quick_win=*/true);
+  DecideRow row =
+      MeasureDecisions<KickMdp>(mdp, &learned, rl::HeldOutStarts(mdp, job.test_set, 100), seconds);
+  row.task = "decide-" + KickTaskName(c);
+  row.preset = job.preset;
+  return row;
+}
+
 SkillDef MakeDef() {
   SkillDef d;
   d.name = "kick";
@@ -96,6 +108,7 @@ SkillDef MakeDef() {
   d.train_info = TrainInfo;
   d.train = Train;
   d.benchmark = Benchmark;
+  d.decide = Decide;
   return d;
 }
 

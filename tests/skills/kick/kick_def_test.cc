@@ -255,6 +255,26 @@ TEST_F(KickDefTest, MismatchedOrMissingNetsAreErrorsNamingTheFile) {
   EXPECT_NE(skipped.notes[0].find("kick-3.0"), std::string::npos);
 }
 
+TEST_F(KickDefTest, DecideRowsTimeTheShippedNets) {
+  SkillBenchSettings s;
+  s.variants = {"2.5"};
+  s.presets = {"v19"};
+  std::vector<std::string> notes;
+  const std::vector<DecideRow> rows = RunDecideBenchmark(KickSkillDef(), s, 0.01, &notes);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].task, "decide-kick-2.5");
+  EXPECT_EQ(rows[0].threads, 1);
+  EXPECT_GT(rows[0].decisions, 0);
+  EXPECT_GT(rows[0].decisions_per_s, 0.0);
+  EXPECT_EQ(DecideRowJson(rows[0]).dump().rfind("{\"task\":\"decide-kick-2.5\",\"preset\":", 0),
+            0u);
+  // No net: nothing to time (a note with allow_missing).
+  s.nets_dir = dir_.string();
+  s.allow_missing = true;
+  EXPECT_TRUE(RunDecideBenchmark(KickSkillDef(), s, 0.01, &notes).empty());
+  EXPECT_FALSE(notes.empty());
+}
+
 TEST_F(KickDefTest, TrainBenchmarkIsThreadIndependentAndCleansUp) {
   TrainBenchSettings s;
   s.variants = {"1.0"};
