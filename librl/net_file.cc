@@ -1,6 +1,7 @@
 // Implementation of net file encoding, decoding, saving and loading (see net_file.h).
 #include "librl/net_file.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace stormer::rl {
@@ -52,6 +53,13 @@ Net ReadNet(ByteReader* in) {
     }
     activations[l] = static_cast<Activation>(a);
   }
+  // The data must be there before anything is allocated for it: the input scaling, the
+  // parameter count and the parameters.
+  const uint64_t needed = 16 * static_cast<uint64_t>(sizes[0]) + 4 + 8 * params;
+  if (in->remaining() < needed) {
+    in->Fail("the topology needs " + std::to_string(needed) + " more bytes, the data ends after " +
+             std::to_string(in->remaining()));
+  }
   Net net(sizes, activations);
   if (in->remaining() < static_cast<size_t>(2 * 8) * static_cast<size_t>(net.num_inputs())) {
     in->Fail("data ends inside the input scaling");
@@ -65,7 +73,15 @@ Net ReadNet(ByteReader* in) {
              std::to_string(net.num_params()) + ")");
   }
   Eigen::Ref<Eigen::VectorXd> p = net.mutable_params();
-  for (uint32_t i = 0; i < n; ++i) p[i] = in->F64();
+  for (uint32_t i = 0; i < n; ++i) {
+    p[i] = in->F64();
+    if (!std::isfinite(p[i])) in->Fail("weight " + std::to_string(i) + " is not finite");
+  }
+  for (int i = 0; i < net.num_inputs(); ++i) {
+    if (!std::isfinite(net.input_scale_pos()[i]) || !std::isfinite(net.input_scale_neg()[i])) {
+      in->Fail("input scale " + std::to_string(i) + " is not finite");
+    }
+  }
   return net;
 }
 
@@ -75,6 +91,14 @@ std::string EncodeNetFile(const NetFile& file) {
   for (const Net& net : file.nets) {
     if (net.num_inputs() != inputs || net.num_layers() < 1) {
       throw std::invalid_argument("EncodeNetFile: all nets need the same number of inputs");
+    }
+  }
+  for (size_t k = 0; k < file.nets.size(); ++k) {
+    const Net& net = file.nets[k];
+    if (!net.params().allFinite() || !net.input_scale_pos().allFinite() ||
+        !net.input_scale_neg().allFinite()) {
+      throw std::invalid_argument("EncodeNetFile: net " + std::to_string(k) +
+                                  " has a non-finite weight or input scale (diverged training?)");
     }
   }
   if (!file.feature_names.empty() && static_cast<int>(file.feature_names.size()) != inputs) {
@@ -129,7 +153,13 @@ NetFile DecodeNetFile(std::string_view bytes, const std::string& label) {
 }
 
 void SaveNetFile(const std::string& path, const NetFile& file) {
-  WriteFileAtomic(path, EncodeNetFile(file));
+  std::string bytes;
+  try {
+    bytes = EncodeNetFile(file);
+  } catch (const std::invalid_argument& e) {
+    throw FileError(path, std::string("not written: ") + e.what());
+  }
+  WriteFileAtomic(path, bytes);
 }
 
 NetFile LoadNetFile(const std::string& path) { return DecodeNetFile(ReadFileBytes(path), path); }

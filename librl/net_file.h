@@ -41,19 +41,21 @@ struct NetFile {
 };
 
 // Encodes *file* as bytes (container included). Throws std::invalid_argument if it holds no net,
-// nets with different input counts, or a feature-name count that is neither 0 nor the input count.
+// nets with different input counts, a non-finite weight or input scale, or a feature-name count
+// that is neither 0 nor the input count.
 std::string EncodeNetFile(const NetFile& file);
 
 // Decodes bytes produced by EncodeNetFile; *label* names the source in error messages.
 // Throws FileError on any framing, checksum or content problem.
 NetFile DecodeNetFile(std::string_view bytes, const std::string& label);
 
-// Writes *file* to *path* atomically. Throws std::invalid_argument (see EncodeNetFile) or
-// FileError (I/O).
+// Writes *file* to *path* atomically. Throws FileError naming the path for what EncodeNetFile
+// refuses (then nothing is written) and for I/O errors.
 void SaveNetFile(const std::string& path, const NetFile& file);
 
 // Reads a net file. Throws FileError if the file is missing, empty, truncated, foreign (bad
-// magic), of another format version, corrupted (checksum) or malformed.
+// magic), of another format version, corrupted (checksum) or malformed (a topology the data
+// does not hold, checked before anything is allocated for it; a non-finite weight).
 NetFile LoadNetFile(const std::string& path);
 
 // Low-level pieces shared with the checkpoint format: one net's topology, scaling and weights.

@@ -165,6 +165,14 @@ TrainingRunResult RunTraining(
   while (TrainerCycles(*trainer) < spec.cycles) {
     const Clock::time_point cycle_start = Clock::now();
     const TrainerCycleReport report = RunTrainerCycle(trainer);
+    for (const Net& net : trainer->nets()) {
+      if (!net.params().allFinite()) {
+        throw TrainingRunError(spec.checkpoint + ": not written: training diverged in cycle " +
+                               std::to_string(TrainerCycles(*trainer)) +
+                               " (a weight is not finite; lower the learning rate); the last "
+                               "checkpoint holds the previous cycle");
+      }
+    }
     const ProgressEvaluation eval = evaluate(trainer->nets());
     CurvePoint p;
     p.cycle = static_cast<int>(TrainerCycles(*trainer));

@@ -203,6 +203,30 @@ TEST(NetFile, MalformedPayloadWithValidChecksum) {
     p.U32(0xFFFFFFFF);
     ExpectRejected(WrapContainer(kNetFileMagic, kNetFileVersion, p.bytes()), "layer", "d.net");
   }
+  {  // A small file whose topology claims two million weights: refused before allocating them.
+    ByteWriter p;
+    p.U32(1);
+    p.U32(3);
+    p.U32(1000);
+    p.U32(1000);
+    p.U32(1000);
+    p.U8(static_cast<uint8_t>(Activation::kTanh));
+    p.U8(static_cast<uint8_t>(Activation::kLogistic));
+    ExpectRejected(WrapContainer(kNetFileMagic, kNetFileVersion, p.bytes()), "more bytes", "f.net");
+  }
+  {  // A non-finite weight.
+    NetFile file = SampleFile();
+    Eigen::VectorXd w = file.nets[0].params();
+    w[1] = std::numeric_limits<double>::quiet_NaN();
+    file.nets[0].set_params(w);
+    ByteWriter p;
+    p.U32(1);
+    WriteNet(file.nets[0], &p);
+    p.U32(0);
+    p.U64(0);
+    p.U32(0);
+    ExpectRejected(WrapContainer(kNetFileMagic, kNetFileVersion, p.bytes()), "not finite", "g.net");
+  }
   {  // Trailing garbage after a valid payload.
     const NetFile file = SampleFile();
     const std::string good = EncodeNetFile(file);
@@ -222,6 +246,20 @@ TEST(NetFile, EncodeRejectsInconsistentContents) {
   NetFile names = SampleFile();
   names.feature_names.pop_back();
   EXPECT_THROW(EncodeNetFile(names), std::invalid_argument);
+  // A diverged net is never written: the error names the file, and nothing is on disk.
+  NetFile nan = SampleFile();
+  Eigen::VectorXd w = nan.nets[0].params();
+  w[0] = std::numeric_limits<double>::infinity();
+  nan.nets[0].set_params(w);
+  EXPECT_THROW(EncodeNetFile(nan), std::invalid_argument);
+  const std::string path = TempPath("nan.net");
+  try {
+    SaveNetFile(path, nan);
+    ADD_FAILURE() << "a net with an infinite weight was written";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
 }
 
 }  // namespace
