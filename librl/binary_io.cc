@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -187,6 +188,8 @@ std::string_view UnwrapContainer(std::string_view bytes, std::string_view magic,
 }
 
 std::string ReadFileBytes(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw FileError(path, "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError(path, std::string("cannot open for reading: ") + std::strerror(errno));
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -403,6 +403,10 @@ void ApplyConf(std::string_view text, std::string_view filename, Params* params)
 }
 
 void ApplyConfFile(const std::string& path, Params* params) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ParamsError(path + ": is a directory, not a conf file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ParamsError(path + ": cannot open file");
   std::ostringstream buf;

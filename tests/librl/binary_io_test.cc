@@ -93,6 +93,17 @@ TEST(Container, RoundTripAndChecks) {
   EXPECT_THROW(UnwrapContainer(c + "x", "TESTMAG1", 3, "test file", "f"), FileError);
 }
 
+TEST(ReadFileBytes, DirectoryIsAnErrorNamingIt) {
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  try {
+    ReadFileBytes(dir);
+    ADD_FAILURE() << "a directory was read";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("directory"), std::string::npos) << e.what();
+  }
+}
+
 TEST(WriteFileAtomic, WritesReplacesAndLeavesNoTemporary) {
   const std::string path = TempPath("atomic.bin");
   WriteFileAtomic(path, "first");

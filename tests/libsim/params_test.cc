@@ -816,6 +816,18 @@ TEST(PresetTest, LoadsAConfFileByPath) {
   std::filesystem::remove(tmp);
 }
 
+TEST(ApplyConfFileTest, DirectoryIsAnErrorNamingIt) {
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  Params p;
+  try {
+    ApplyConfFile(dir, &p);
+    FAIL() << "a directory was read as an empty conf";
+  } catch (const ParamsError& e) {
+    EXPECT_EQ(std::string(e.what()), dir + ": is a directory, not a conf file");
+  }
+  EXPECT_THROW(LoadPreset(dir + "/"), ParamsError);
+}
+
 TEST(ApplyConfFileTest, MissingFile) {
   Params p;
   try {
