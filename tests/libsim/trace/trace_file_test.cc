@@ -148,6 +148,13 @@ TEST(TraceFileTest, BrokenJsonLineNamesFileAndLine) {
   EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
 }
 
+TEST(TraceFileTest, NumberOverflowingADoubleNamesFileAndLine) {
+  const std::string good = OneLine(SmallEpisode());
+  const std::string msg = ReadError("big.jsonl", good + "\n{\"name\": \"x\", \"v\": 1e999}\n");
+  EXPECT_NE(msg.find("big.jsonl:2: invalid JSON"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("overflow"), std::string::npos) << msg;
+}
+
 TEST(TraceFileTest, TruncatedLineIsAnError) {
   const std::string good = OneLine(SmallEpisode());
   const std::string msg = ReadError("trunc.jsonl", good + "\n" + good.substr(0, good.size() / 2));
