@@ -3,6 +3,7 @@
 #include "librl/binary_io.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -114,6 +115,26 @@ TEST(WriteFileAtomic, WritesReplacesAndLeavesNoTemporary) {
   std::filesystem::remove(path);
   EXPECT_THROW(ReadFileBytes(path), FileError);
   EXPECT_THROW(WriteFileAtomic("/nonexistent-dir-librl/x.bin", "data"), FileError);
+}
+
+TEST(WriteFileAtomic, RemovesTemporariesOfKilledWritersOnly) {
+  const std::string path = TempPath("stale.bin");
+  // A writer that died: a child process that has exited (its pid is not reused at once).
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  const std::string dead = path + ".tmp." + std::to_string(child);
+  const std::string alive = path + ".tmp.1";  // pid 1 always exists
+  WriteFileAtomic(dead, "torn");
+  WriteFileAtomic(alive, "in progress");
+  WriteFileAtomic(path, "new");
+  EXPECT_FALSE(std::filesystem::exists(dead));
+  EXPECT_TRUE(std::filesystem::exists(alive));
+  EXPECT_EQ(ReadFileBytes(path), "new");
+  std::filesystem::remove(alive);
+  std::filesystem::remove(path);
 }
 
 }  // namespace
