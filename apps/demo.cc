@@ -17,7 +17,9 @@ int main(int argc, char** argv) {
   stormer::sim::DemoSettings settings;
   app.add_option("--out", out, "output .rcg path")->capture_default_str();
   app.add_option("--preset", preset, "parameter preset name or conf file")->capture_default_str();
-  app.add_option("--seed", settings.seed, "world and noise seed")->capture_default_str();
+  app.add_option("--seed", settings.seed, "world and noise seed")
+      ->check(CLI::Range(uint64_t{0}, uint64_t{1} << 62))
+      ->capture_default_str();
   app.add_option("--cycles", settings.cycles, "cycles to simulate")
       ->check(CLI::Range(1, 10000000))
       ->capture_default_str();

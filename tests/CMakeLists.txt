@@ -28,6 +28,11 @@ if(TARGET stormer_skill_kick)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps)
   stormer_test_dir(apps_tests apps stormer_sim)
+  if(TARGET apps_tests)
+    # The tools under test are run from the build's bin directory.
+    target_compile_definitions(apps_tests PRIVATE STORMER_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
+    add_dependencies(apps_tests benchmark train-kick train-skill demo trace-check)
+  endif()
 endif()
 
 # Catch2 micro-benchmarks (not tests: run by hand, never with time limits in ctest).
