@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "libsim/geometry.h"
+#include "skills/common/frame.h"
 #include "skills/common/skill_nets.h"
 #include "skills/kick/kick_def.h"
 
@@ -43,15 +44,11 @@ KickSkill::KickSkill(const sim::Params& params,
 KickState KickSkill::ToTargetFrame(const sim::WorldState& world, int player,
                                    double direction_rad) const {
   const sim::Player& pl = world.players[player];
+  const Frame frame{pl.pos, direction_rad};
   KickState s;
-  s.player = pl;
-  s.player.pos = {0.0, 0.0};
-  s.player.vel = pl.vel.Rotated(-direction_rad);
-  s.player.body = sim::NormalizeAngle(pl.body - direction_rad);
-  s.player.body_pending = s.player.body;
-  s.ball.pos = (world.ball.pos - pl.pos).Rotated(-direction_rad);
-  s.ball.vel = world.ball.vel.Rotated(-direction_rad);
-  s.ball.accel = {};
+  s.player = frame.Player(pl);
+  s.player.pos = {0.0, 0.0};  // exactly (no -0 from the rotation)
+  s.ball = frame.Ball(world.ball);
   return s;
 }
 
