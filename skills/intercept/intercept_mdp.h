@@ -63,7 +63,13 @@ struct InterceptMdpSettings {
   // Value bound (rl::ValueBoundMdp): J(s) <= c_step * (T - 1) with T the analytic intercept's
   // cycles from s (intercept_analytic.h; the transition into S+ costs 0); lookahead uses
   // min(net, bound). 1 when the estimate finds no intercept within bound_max_cycles.
-  bool analytic_bound = true;
+  // Off by default, so that the learned skill is the nets' own. Measured on held-out set 1
+  // (n = 1000, noise on; the analytic baseline: 100 %, 15.72 cycles): RTDP nets alone 100 %,
+  // 18.69 cycles; bound + controller_shortcut with a constant (uninformative) net 100 %, 15.77;
+  // RTDP nets trained and acting with bound + shortcut 100 %, 17.32 (where the nets are
+  // optimistic they override the bound). Integer T without fractional_bound: 20.24 cycles on set
+  // 0 (the ties between successors go to the lowest-index command, a wasted turn).
+  bool analytic_bound = false;
   double bound_aim_fraction = 1.0;  // the estimate's aim tolerance fraction
   int bound_max_cycles = 100;       // the estimate's prediction horizon, cycles
   // With fractional_bound, T is continuous: clamp(player arrival time, n - 1, n) with n the
