@@ -2,3 +2,4 @@
 add_subdirectory(common)
 add_subdirectory(kick)
 add_subdirectory(intercept)
+add_subdirectory(go_to_position)
