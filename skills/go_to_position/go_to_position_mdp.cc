@@ -110,7 +110,8 @@ void GoToPositionMdp::Apply(const State& s, const sim::Command& c, bool noise, u
     // decay: the stored velocity / player_decay); the opponent stands still.
     const sim::Player& pl = out->player;
     const double radius = params_.player_rand * pl.vel.R() / pl.type.player_decay;
-    const double touch = pl.type.player_size + out->opponent.type.player_size;
+    const double touch =
+        pl.type.player_size + out->opponent.type.player_size + settings_.risk_margin;
     const sim::Vec2 rel = pl.pos - out->opponent.pos;
     // A collision the next cycle cannot avoid (the drift p + v plus any grid dash along the
     // body, or none, all end overlapping the drifting opponent) is the failure it will be.

@@ -11,8 +11,11 @@
 // - S-: a collision with the opponent: the step's player-player collision (libsim separates
 //   overlapping players, centre distance < 2 player_size = 0.6 m, so METHODS' "centre distance
 //   < 0.3 m" can never be observed after a step) or a centre distance < 0.3 m.
-// - Costs 0 / 1 / c_step = 0.05; t_max 50 cycles. Model successors carry the collision risk of
-//   the motion noise (rl::FailureRiskMdp, see GoToPositionMdpSettings::failure_risk).
+// - Costs 0 / 1 / c_step = 0.05; t_max 50 cycles. Model successors carry the collision risk
+//   (rl::FailureRiskMdp): the fraction of a 4 x 16 polar quadrature of the step's motion noise
+//   (radius player_rand * |v| / player_decay) that brings the centres within 2 player_size +
+//   0.1 m, or 1 when the next cycle's collision is unavoidable whatever the command (see
+//   GoToPositionMdpSettings::failure_risk and risk_margin).
 // - Features (8, y-mirrored when the target angle relative to the body is negative): distance to
 //   the target clamped to 5 m (scale 0.2); |target angle relative to the body| (rad, 0.5); the
 //   player's velocity in the target frame (x, y) (m/cycle, 2, 2); obstacle features of the
@@ -63,6 +66,12 @@ struct GoToPositionMdpSettings {
   // or none, overlaps the opponent) gets risk 1: measured with RTDP (10 x 300 trials), without
   // it 25 of 27 set-0 failures were the player drifting into the opponent from 0.6-0.9 m.
   bool failure_risk = true;
+  // The risk counts centre distances below 2 player_size + this, m: a safety margin for the
+  // noise of the cycles after the next. Measured with RTDP (8-32-32-1, lr 0.05, 80 x 300
+  // trials) on held-out set 1 (n = 1000), starts with an opponent near the line (n = 495):
+  // margin 0 -> 97.98 % / 98.59 % (seeds 1 / 2), 0.1 -> 99.19 % / 99.60 %, 0.2 -> 96.97 %
+  // (seed 1; the player hesitates: 12 timeouts).
+  double risk_margin = 0.1;
 };
 
 /// A go-to-position state in the MDP frame.
