@@ -2,6 +2,9 @@
 # stormer_skills is the table of all of them that the apps dispatch on.
 add_subdirectory(common)
 add_subdirectory(kick)
+add_subdirectory(intercept)
+add_subdirectory(go_to_position)
 add_library(stormer_skills STATIC ${CMAKE_CURRENT_SOURCE_DIR}/skill_table.cc)
 target_include_directories(stormer_skills PUBLIC ${STORMER_ROOT})
-target_link_libraries(stormer_skills PUBLIC stormer_skill_kick)
+target_link_libraries(stormer_skills PUBLIC stormer_skill_kick stormer_skill_intercept
+                                            stormer_skill_go_to_position)
