@@ -15,7 +15,9 @@
 //   guard does not fire for sampled starts), or player-ball distance > 30 m.
 // - Costs 0 / 1 / c_step = 0.01 (METHODS' option for intercepts longer than ~45 cycles: with
 //   v_range 2.0 the far starts need up to ~50 cycles, which at 0.02 would hit the 0.9 target
-//   cap); t_max 100 cycles.
+//   cap; measured with RTDP, 6-20-1, lr 0.1, 200 trials per cycle, on held-out set 0: c_step
+//   0.01 stays at 100 % with 17.9-18.0 mean cycles over cycles 10-15, 0.02 gives 17.2-18.3 and
+//   drops to 95.7 % at cycle 20); t_max 100 cycles.
 // - Features (6, y-mirrored when the body angle relative to the direction player->ball is
 //   negative): distance player-ball (m, scale 0.1); |body angle relative to player->ball| (rad,
 //   scale 0.5); the player's velocity (x, y) (m/cycle, scale 2) and the ball's velocity (x, y)
