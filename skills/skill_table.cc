@@ -1,6 +1,8 @@
 // The skill table; see skill_table.h.
 #include "skills/skill_table.h"
 
+#include "skills/go_to_position/go_to_position_def.h"
+#include "skills/intercept/intercept_def.h"
 #include "skills/kick/kick_def.h"
 
 namespace stormer::skills {
@@ -8,6 +10,8 @@ namespace stormer::skills {
 const std::vector<const SkillDef*>& AllSkills() {
   static const std::vector<const SkillDef*> table = {
       &KickSkillDef(),
+      &InterceptSkillDef(),
+      &GoToPositionSkillDef(),
   };
   return table;
 }

@@ -4,5 +4,3 @@ file(GLOB STORMER_KICK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 add_library(stormer_skill_kick STATIC ${STORMER_KICK_SOURCES})
 target_include_directories(stormer_skill_kick PUBLIC ${STORMER_ROOT})
 target_link_libraries(stormer_skill_kick PUBLIC stormer_skill_common)
-# The version recorded in trained nets' metadata (skills/common/skill_train.h).
-target_compile_definitions(stormer_skill_kick PRIVATE STORMER_VERSION="${PROJECT_VERSION}")
