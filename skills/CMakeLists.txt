@@ -1,3 +1,4 @@
 # skills: one folder per move, each its own library target, on the shared skills/common layer.
 add_subdirectory(common)
 add_subdirectory(kick)
+add_subdirectory(stop_ball)
