@@ -2,3 +2,4 @@
 add_subdirectory(common)
 add_subdirectory(kick)
 add_subdirectory(stop_ball)
+add_subdirectory(hold_ball)

@@ -1,0 +1,113 @@
+// The hold-ball move as an MDP over libsim (METHODS.md §1.7, [PROP]: only the Brainstormers'
+// nets survive): keep the ball for 30 cycles against one opponent that runs to the ball.
+//
+// Final definition (defaults of HoldBallMdpSettings; v19 numbers in brackets):
+// - World: the holder (player 0, left) at the origin and one opponent (player 1, right) driven
+//   by the fixed chaser of skills/hold_ball/chaser.h (METHODS §3.3/§3.5: every cycle to the
+//   earliest point where it can reach the rolling ball; turn if more than 10 deg off, else dash
+//   100). The same chaser acts in the model and in the real step, so a model successor holds
+//   the opponent's deterministic reaction; its noise (dash/turn/motion) only in the real step.
+// - Commands: the kick's 536 grid commands (skills/kick: 100 directions x powers {20..100},
+//   36 turns); with `dashes`, also dash 50 and dash 100 (actions 536, 537).
+// - S-: after a step, the ball within the opponent's kickable radius, or outside the holder's
+//   [R_k = 1.085 m for both]. S+: t reaches t_max = 30 cycles without S-. Costs 0 / 1, c_step 0
+//   (J = probability of losing the ball) or 0.002.
+// - Start: ball at relative distance U[0.1, 0.9] of the holder's kickable ring at a uniform
+//   angle, at rest; opponent U[2, 5] m from the holder at a uniform bearing, body uniform, at
+//   rest, redrawn until the ball is farther than its kickable radius + 0.2 m; holder body
+//   uniform, at rest.
+// - Features (9, y-mirrored when the opponent's body-frame y < 0): ball position and velocity in
+//   the holder's body frame (4), opponent position and velocity in that frame (4), and the
+//   remaining time (t_max - t) / t_max [PROP: METHODS lists 8 inputs; survival to t_max needs
+//   the time]. Scales: ball position x1, ball velocity x0.5, opponent position x0.2, opponent
+//   velocity x1, time x1.
+// - Failure risk (failure_risk): a non-terminal model successor carries P(S-) under the ball's
+//   kick noise and motion noise (64-point quadrature of skills/common/noise_quadrature.h; the
+//   ball's position offset k + m; the opponent's own noise is not priced).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "librl/mdp.h"
+#include "librl/rng.h"
+#include "libsim/command.h"
+#include "libsim/params.h"
+#include "libsim/world_state.h"
+#include "skills/common/move_mdp.h"
+#include "skills/hold_ball/chaser.h"
+
+namespace stormer::skills {
+
+/// Settings of the hold-ball MDP (defaults: METHODS.md §1.7).
+struct HoldBallMdpSettings {
+  int max_steps = 30;               // t_max: cycles to survive
+  double step_cost = 0.0;           // c_step (0: J = P(losing); 0.002 prefers ... fewer steps)
+  bool dashes = false;              // actions 536, 537: dash 50, dash 100
+  double start_rel_dist_min = 0.1;  // start: relative ball distance in the holder's ring
+  double start_rel_dist_max = 0.9;
+  double start_opp_dist_min = 2.0;  // start: opponent distance from the holder, m
+  double start_opp_dist_max = 5.0;
+  double start_opp_clearance = 0.2;  // start: ball farther than the opponent's R_k + this, m
+  bool failure_risk = true;          // price the ball's step noise in model successors
+  ChaserSettings chaser;             // the opponent's policy
+};
+
+/// A hold-ball state.
+struct HoldBallState {
+  sim::Ball ball;
+  sim::Player player;    // the holder
+  sim::Player opponent;  // the chaser
+  int t = 0;             // cycles since the start
+  rl::Terminal terminal = rl::Terminal::kNone;
+  double failure_risk = 0.0;  // model successors: P(the noisy step ends in S-)
+};
+
+inline constexpr int kHoldBallGridActions = 536;
+
+/// The hold-ball MDP.
+class HoldBallMdp {
+ public:
+  using State = HoldBallState;
+
+  HoldBallMdp(const sim::Params& params, const HoldBallMdpSettings& settings);
+
+  State Reset(uint64_t seed) const;
+  int NumActions() const { return kHoldBallGridActions + (settings_.dashes ? 2 : 0); }
+  sim::Command ActionCommand(const State& s, int action) const;
+  void Successor(const State& s, int action, State* out) const;
+  void Step(const State& s, int action, rl::Rng* rng, State* out) const;
+  /// One cycle: the holder executes `command`, the opponent its chaser command of s.
+  void Apply(const State& s, const sim::Command& command, bool noise, uint64_t noise_seed,
+             State* out) const;
+
+  rl::Terminal Classify(const State& s) const { return s.terminal; }
+  double FailureRisk(const State& s) const { return s.failure_risk; }
+  double StepCost() const { return settings_.step_cost; }
+  int MaxSteps() const { return settings_.max_steps; }
+  int NumFeatures() const { return 9; }
+  void Features(const State& s, double* out) const;
+  std::vector<std::string> FeatureNames() const;
+  std::vector<double> InputScales() const;
+
+  /// Kickable radius of a player (player_size + ball_size + kickable_margin).
+  double KickableRadius(const sim::Player& p) const;
+  /// S- of a situation: ball outside the holder's kickable radius or inside the opponent's.
+  bool Lost(sim::Vec2 ball, const sim::Player& player, const sim::Player& opponent) const;
+
+  sim::WorldState ToWorld(const State& s) const;
+  const sim::Params& params() const { return params_; }
+  const HoldBallMdpSettings& settings() const { return settings_; }
+
+ private:
+  void PriceNoise(const State& s, const sim::Command& c, State* next) const;
+
+  sim::Params params_;
+  HoldBallMdpSettings settings_;
+};
+
+static_assert(MoveMdp<HoldBallMdp>);
+static_assert(rl::FailureRiskMdp<HoldBallMdp>);
+
+}  // namespace stormer::skills
