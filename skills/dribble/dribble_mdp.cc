@@ -1,0 +1,143 @@
+// The dribble MDP; see dribble_mdp.h.
+#include "skills/dribble/dribble_mdp.h"
+
+#include <cmath>
+#include <span>
+
+#include "libsim/step.h"
+
+namespace stormer::skills {
+namespace {
+
+constexpr uint64_t kResetStream = 0x44524942;  // "DRIB"
+
+sim::WorldState& ScratchWorld() {
+  thread_local sim::WorldState world;
+  return world;
+}
+
+}  // namespace
+
+sim::Command DribbleActionCommand(int a) {
+  if (a < 4) return sim::Command::Dash(40.0 + 20.0 * a);
+  if (a < 16) return sim::Command::Turn(-180.0 + 30.0 * (a - 4));
+  const int k = a - 16;
+  return sim::Command::Kick(10.0 * (k % 3 + 1), -180.0 + 15.0 * (k / 3));
+}
+
+DribbleMdp::DribbleMdp(const sim::Params& params, const DribbleMdpSettings& settings)
+    : params_(params), settings_(settings) {}
+
+double DribbleMdp::KickableRadius(const sim::Player& p) const {
+  return p.type.player_size + params_.ball_size + p.type.kickable_margin;
+}
+
+DribbleState DribbleMdp::Reset(uint64_t seed) const {
+  rl::Rng rng(seed, kResetStream);
+  sim::WorldState w = sim::MakeWorld(params_, seed);
+  const double body_max = sim::Deg2Rad(settings_.start_body_max_deg);
+  const double body = rng.Uniform(-body_max, body_max);
+  w.AddPlayer(params_, sim::Side::kLeft, 1, {0.0, 0.0}, body);
+  DribbleState s;
+  s.player = w.players[0];
+  s.player.vel = sim::Vec2::Polar(rng.Uniform(0.0, settings_.start_speed_max), body);
+  s.target = {settings_.target_distance, 0.0};
+  if (settings_.start_target_min < settings_.target_distance) {
+    s.target.x = rng.Uniform(settings_.start_target_min, settings_.target_distance);
+  }
+  const sim::PlayerType& type = s.player.type;
+  const double rel = rng.Uniform(settings_.start_rel_dist_min, settings_.start_rel_dist_max);
+  s.ball.pos = sim::Vec2::Polar(type.player_size + params_.ball_size + rel * type.kickable_margin,
+                                rng.Uniform(-sim::kPi, sim::kPi));
+  return s;
+}
+
+sim::Command DribbleMdp::ActionCommand(const State& s, int action) const {
+  (void)s;
+  return DribbleActionCommand(action);
+}
+
+rl::Terminal DribbleMdp::ClassifyWorld(const sim::Ball& ball, const sim::Player& player,
+                                       sim::Vec2 target) const {
+  const double d = (ball.pos - player.pos).R();
+  if (d > settings_.lost_distance || std::fabs(ball.pos.x) > sim::kPitchHalfLength ||
+      std::fabs(ball.pos.y) > sim::kPitchHalfWidth) {
+    return rl::Terminal::kFailure;
+  }
+  if ((player.pos - target).R() <= settings_.target_tolerance && d <= KickableRadius(player)) {
+    return rl::Terminal::kSuccess;
+  }
+  return rl::Terminal::kNone;
+}
+
+void DribbleMdp::Apply(const State& s, const sim::Command& command, bool noise, uint64_t noise_seed,
+                       State* out) const {
+  sim::WorldState& w = ScratchWorld();
+  w.num_players = 1;
+  w.players[0] = s.player;
+  w.ball = s.ball;
+  w.mode = sim::PlayMode::kPlayOn;
+  w.time = s.t;
+  w.referee = sim::RefereeState{};
+  w.wind = {};
+  w.wind_rand = 0.0;
+  if (noise) w.rng.Seed(noise_seed);
+  sim::Step(params_, &w, std::span<const sim::Command>(&command, 1),
+            {.noise = noise, .referee = false});
+  out->ball = w.ball;
+  out->player = w.players[0];
+  out->target = s.target;
+  out->t = s.t + 1;
+  out->terminal = ClassifyWorld(out->ball, out->player, out->target);
+}
+
+void DribbleMdp::Successor(const State& s, int action, State* out) const {
+  Apply(s, DribbleActionCommand(action), false, 0, out);
+}
+
+void DribbleMdp::Step(const State& s, int action, rl::Rng* rng, State* out) const {
+  Apply(s, DribbleActionCommand(action), true, rng->NextU64(), out);
+}
+
+void DribbleMdp::Features(const State& s, double* out) const {
+  const sim::Vec2 to = s.target - s.player.pos;
+  const double frame = to.R2() > 0.0 ? to.Th() : 0.0;
+  double angle = sim::NormalizeAngle(frame - s.player.body);  // target relative to the body
+  sim::Vec2 own = s.player.vel.Rotated(-frame);
+  sim::Vec2 ball = (s.ball.pos - s.player.pos).Rotated(-frame);
+  sim::Vec2 ball_vel = s.ball.vel.Rotated(-frame);
+  if (angle < 0.0) {
+    angle = -angle;
+    own.y = -own.y;
+    ball.y = -ball.y;
+    ball_vel.y = -ball_vel.y;
+  }
+  out[0] = to.R();
+  out[1] = angle;
+  out[2] = own.x;
+  out[3] = own.y;
+  out[4] = ball.x;
+  out[5] = ball.y;
+  out[6] = ball_vel.x;
+  out[7] = ball_vel.y;
+}
+
+std::vector<std::string> DribbleMdp::FeatureNames() const {
+  return {"target_distance", "abs_target_angle_body", "own_vx_target",  "own_vy_target",
+          "ball_x_target",   "ball_y_target",         "ball_vx_target", "ball_vy_target"};
+}
+
+std::vector<double> DribbleMdp::InputScales() const {
+  return {0.1, 0.5, 2.0, 2.0, 1.0, 1.0, 1.0, 1.0};
+}
+
+sim::WorldState DribbleMdp::ToWorld(const State& s) const {
+  sim::WorldState w = sim::MakeWorld(params_, 0);
+  w.num_players = 1;
+  w.players[0] = s.player;
+  w.ball = s.ball;
+  w.time = s.t;
+  return w;
+}
+
+}  // namespace stormer::skills
