@@ -59,10 +59,31 @@ HoldBallState HoldBallMdp::Reset(uint64_t seed) const {
   return s;
 }
 
+sim::Command HoldBallMdp::KickForDeparture(const State& s, sim::Vec2 u) const {
+  const sim::KickModel k = sim::KickModelOf(params_, s.player, s.ball);
+  const double per_power = k.kickable ? k.Accel(s.player.type, 1.0) : 0.0;
+  if (per_power <= 0.0) return sim::Command::Kick(0.0, 0.0);
+  const sim::Vec2 a = u - s.ball.vel;
+  const double power =
+      std::min({a.R() / per_power, params_.maxpower, params_.ball_accel_max / per_power});
+  const double dir = a.R2() > 0.0 ? sim::Rad2Deg(sim::NormalizeAngle(a.Th() - s.player.body)) : 0.0;
+  return sim::Command::Kick(power, dir);
+}
+
 sim::Command HoldBallMdp::ActionCommand(const State& s, int action) const {
-  (void)s;
   if (action < kHoldBallGridActions) return KickActionCommand(action);
-  return sim::Command::Dash(action == kHoldBallGridActions ? 50.0 : 100.0);
+  const int exact = action - FirstExactAction();
+  if (exact < 0) return sim::Command::Dash(action == kHoldBallGridActions ? 50.0 : 100.0);
+  if (exact == 0) return KickForDeparture(s, {0.0, 0.0});
+  // Place the ball away from the opponent: radius 0.6 / 0.85 m, offsets 0 / +40 / -40 deg.
+  const sim::Vec2 me = s.player.pos + s.player.vel;
+  const sim::Vec2 opp = s.opponent.pos + s.opponent.vel;
+  const sim::Vec2 away = me - opp;
+  const double base = away.R2() > 0.0 ? away.Th() : 0.0;
+  const double radius = exact <= 3 ? 0.6 : 0.85;
+  const double offsets[3] = {0.0, sim::Deg2Rad(40.0), sim::Deg2Rad(-40.0)};
+  const sim::Vec2 point = me + sim::Vec2::Polar(radius, base + offsets[(exact - 1) % 3]);
+  return KickForDeparture(s, point - s.ball.pos);
 }
 
 void HoldBallMdp::Apply(const State& s, const sim::Command& command, bool noise,
@@ -89,10 +110,11 @@ void HoldBallMdp::Apply(const State& s, const sim::Command& command, bool noise,
   out->failure_risk = 0.0;
   if (Lost(out->ball.pos, out->player, out->opponent)) {
     out->terminal = rl::Terminal::kFailure;
-  } else if (out->t >= settings_.max_steps) {
-    out->terminal = rl::Terminal::kSuccess;
   } else {
-    out->terminal = rl::Terminal::kNone;
+    out->terminal = out->t >= settings_.max_steps ? rl::Terminal::kSuccess : rl::Terminal::kNone;
+    // Also the last step: a model successor that survives to t_max is S+ only if the noise of
+    // that step does not lose the ball (without this the final command gambles: measured, 28 of
+    // 68 failures on 200 starts came on the last step).
     if (!noise && settings_.failure_risk) PriceNoise(s, command, out);
   }
 }
@@ -107,19 +129,40 @@ void HoldBallMdp::PriceNoise(const State& s, const sim::Command& c, State* next)
     }
   }
   const double motion_noise = params_.ball_rand * next->ball.vel.R() / params_.ball_decay;
-  const double reach = kick_noise + motion_noise;
+  // The players' own motion noise (player_rand |v| on the post-dash velocity) moves the centres
+  // of the two kickable discs; with player_noise_risk it is priced too.
+  const double decay = next->player.type.player_decay;
+  const double me_noise =
+      settings_.player_noise_risk ? params_.player_rand * next->player.vel.R() / decay : 0.0;
+  const double opp_noise =
+      settings_.player_noise_risk
+          ? params_.player_rand * next->opponent.vel.R() / next->opponent.type.player_decay
+          : 0.0;
+  const double ball_noise = kick_noise + motion_noise;
   const double d_me = (next->ball.pos - next->player.pos).R();
   const double d_opp = (next->ball.pos - next->opponent.pos).R();
-  if (d_me + reach <= KickableRadius(next->player) &&
-      d_opp - reach > KickableRadius(next->opponent)) {
+  if (d_me + ball_noise + me_noise <= KickableRadius(next->player) &&
+      d_opp - ball_noise - opp_noise > KickableRadius(next->opponent)) {
     return;
   }
+  // 64 points of two discs: the ball's offset (kick and motion noise as one disc of the summed
+  // radius when players are priced, else the two discs) and a player's offset.
   const NoisePairTable& t = NoisePairPoints();
   int fails = 0;
   for (int j = 0; j < kNoisePairPoints; ++j) {
-    const sim::Vec2 o{kick_noise * t.kx[j] + motion_noise * t.mx[j],
-                      kick_noise * t.ky[j] + motion_noise * t.my[j]};
-    if (Lost(next->ball.pos + o, next->player, next->opponent)) ++fails;
+    sim::Vec2 ob, op;
+    if (settings_.player_noise_risk) {
+      ob = {ball_noise * t.kx[j], ball_noise * t.ky[j]};
+      op = {t.mx[j], t.my[j]};
+    } else {
+      ob = {kick_noise * t.kx[j] + motion_noise * t.mx[j],
+            kick_noise * t.ky[j] + motion_noise * t.my[j]};
+    }
+    const sim::Vec2 b = next->ball.pos + ob;
+    const bool lost =
+        (b - (next->player.pos + op * me_noise)).R() > KickableRadius(next->player) ||
+        (b - (next->opponent.pos + op * opp_noise)).R() <= KickableRadius(next->opponent);
+    if (lost) ++fails;
   }
   next->failure_risk = static_cast<double>(fails) / kNoisePairPoints;
 }
@@ -138,7 +181,8 @@ void HoldBallMdp::Features(const State& s, double* out) const {
   sim::Vec2 ball_vel = s.ball.vel.Rotated(-body);
   sim::Vec2 opp = (s.opponent.pos - s.player.pos).Rotated(-body);
   sim::Vec2 opp_vel = s.opponent.vel.Rotated(-body);
-  if (opp.y < 0.0) {
+  const bool mirror = opp.y < 0.0;
+  if (mirror) {
     ball.y = -ball.y;
     ball_vel.y = -ball_vel.y;
     opp.y = -opp.y;
@@ -153,6 +197,11 @@ void HoldBallMdp::Features(const State& s, double* out) const {
   out[6] = opp_vel.x;
   out[7] = opp_vel.y;
   out[8] = static_cast<double>(settings_.max_steps - s.t) / settings_.max_steps;
+  if (settings_.opponent_body) {
+    const double rel = sim::NormalizeAngle(s.opponent.body - body);
+    out[9] = std::cos(rel);
+    out[10] = mirror ? -std::sin(rel) : std::sin(rel);
+  }
 }
 
 std::vector<std::string> HoldBallMdp::FeatureNames() const {
@@ -161,7 +210,9 @@ std::vector<std::string> HoldBallMdp::FeatureNames() const {
 }
 
 std::vector<double> HoldBallMdp::InputScales() const {
-  return {1.0, 1.0, 0.5, 0.5, 0.2, 0.2, 1.0, 1.0, 1.0};
+  std::vector<double> scales = {1.0, 1.0, 0.5, 0.5, 0.2, 0.2, 1.0, 1.0, 1.0};
+  if (settings_.opponent_body) scales.insert(scales.end(), {1.0, 1.0});
+  return scales;
 }
 
 sim::WorldState HoldBallMdp::ToWorld(const State& s) const {

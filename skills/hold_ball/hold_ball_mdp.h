@@ -8,7 +8,9 @@
 //   100). The same chaser acts in the model and in the real step, so a model successor holds
 //   the opponent's deterministic reaction; its noise (dash/turn/motion) only in the real step.
 // - Commands: the kick's 536 grid commands (skills/kick: 100 directions x powers {20..100},
-//   36 turns); with `dashes`, also dash 50 and dash 100 (actions 536, 537).
+//   36 turns); with `dashes`, also dash 50 and dash 100 (actions 536, 537); with exact_actions
+//   (default) 7 exact kicks computed from the state: stop the ball, and place it 0.6 / 0.85 m
+//   from the holder's next position away from the opponent's next position, at 0 / +-40 deg.
 // - S-: after a step, the ball within the opponent's kickable radius, or outside the holder's
 //   [R_k = 1.085 m for both]. S+: t reaches t_max = 30 cycles without S-. Costs 0 / 1, c_step 0
 //   (J = probability of losing the ball) or 0.002.
@@ -23,7 +25,8 @@
 //   velocity x1, time x1.
 // - Failure risk (failure_risk): a non-terminal model successor carries P(S-) under the ball's
 //   kick noise and motion noise (64-point quadrature of skills/common/noise_quadrature.h; the
-//   ball's position offset k + m; the opponent's own noise is not priced).
+//   ball's position offset k + m, and both players' motion noise), and a model successor that
+//   survives to t_max costs that same P(S-) instead of 0 (TerminalCost).
 #pragma once
 
 #include <cstdint>
@@ -42,15 +45,24 @@ namespace stormer::skills {
 
 /// Settings of the hold-ball MDP (defaults: METHODS.md §1.7).
 struct HoldBallMdpSettings {
-  int max_steps = 30;               // t_max: cycles to survive
-  double step_cost = 0.0;           // c_step (0: J = P(losing); 0.002 prefers ... fewer steps)
-  bool dashes = false;              // actions 536, 537: dash 50, dash 100
+  int max_steps = 30;      // t_max: cycles to survive
+  double step_cost = 0.0;  // c_step (0: J = P(losing); 0.002 prefers ... fewer steps)
+  bool dashes = false;     // actions 536, 537: dash 50, dash 100
+  // Exact placing kicks (after the grid and the dashes): stop the ball (departure velocity 0),
+  // and place it at radius {0.6, 0.85} m from the holder's next position on the side away from
+  // the opponent's next position, at angle offsets {0, +40, -40} deg (departure velocity = the
+  // offset to that point, arriving next cycle). The grid's weakest kick (power 20) moves the ball
+  // ~0.5 m per cycle: too coarse to keep it in place.
+  bool exact_actions = true;
   double start_rel_dist_min = 0.1;  // start: relative ball distance in the holder's ring
   double start_rel_dist_max = 0.9;
   double start_opp_dist_min = 2.0;  // start: opponent distance from the holder, m
   double start_opp_dist_max = 5.0;
   double start_opp_clearance = 0.2;  // start: ball farther than the opponent's R_k + this, m
   bool failure_risk = true;          // price the ball's step noise in model successors
+  bool player_noise_risk = true;     // the risk also prices both players' motion noise
+  bool opponent_body = false;        // 2 more features: cos, sin of the opponent's body angle
+                                     // relative to the holder's (the chaser's turn/dash choice)
   ChaserSettings chaser;             // the opponent's policy
 };
 
@@ -61,10 +73,11 @@ struct HoldBallState {
   sim::Player opponent;  // the chaser
   int t = 0;             // cycles since the start
   rl::Terminal terminal = rl::Terminal::kNone;
-  double failure_risk = 0.0;  // model successors: P(the noisy step ends in S-)
+  double failure_risk = 0.0;  // model successors (non-terminal or S+): P(noisy step ends in S-)
 };
 
 inline constexpr int kHoldBallGridActions = 536;
+inline constexpr int kHoldBallExactActions = 7;
 
 /// The hold-ball MDP.
 class HoldBallMdp {
@@ -74,7 +87,15 @@ class HoldBallMdp {
   HoldBallMdp(const sim::Params& params, const HoldBallMdpSettings& settings);
 
   State Reset(uint64_t seed) const;
-  int NumActions() const { return kHoldBallGridActions + (settings_.dashes ? 2 : 0); }
+  int NumActions() const {
+    return kHoldBallGridActions + (settings_.dashes ? 2 : 0) +
+           (settings_.exact_actions ? kHoldBallExactActions : 0);
+  }
+  /// The first exact action's index (stop); then the six placing kicks.
+  int FirstExactAction() const { return kHoldBallGridActions + (settings_.dashes ? 2 : 0); }
+  /// The continuous kick whose noise-free departure velocity is u (capped at maxpower in the
+  /// same acceleration direction); a kick of power 0 if the ball is not kickable.
+  sim::Command KickForDeparture(const State& s, sim::Vec2 u) const;
   sim::Command ActionCommand(const State& s, int action) const;
   void Successor(const State& s, int action, State* out) const;
   void Step(const State& s, int action, rl::Rng* rng, State* out) const;
@@ -83,10 +104,18 @@ class HoldBallMdp {
              State* out) const;
 
   rl::Terminal Classify(const State& s) const { return s.terminal; }
-  double FailureRisk(const State& s) const { return s.failure_risk; }
+  /// Non-terminal model successors: P(the noisy step ends in S-).
+  double FailureRisk(const State& s) const {
+    return s.terminal == rl::Terminal::kNone ? s.failure_risk : 0.0;
+  }
+  /// 1 on S-; on S+ (t_max survived) 0 for a real transition, and for a model successor the
+  /// probability that the step's noise loses the ball after all.
+  double TerminalCost(const State& s) const {
+    return s.terminal == rl::Terminal::kFailure ? 1.0 : s.failure_risk;
+  }
   double StepCost() const { return settings_.step_cost; }
   int MaxSteps() const { return settings_.max_steps; }
-  int NumFeatures() const { return 9; }
+  int NumFeatures() const { return settings_.opponent_body ? 11 : 9; }
   void Features(const State& s, double* out) const;
   std::vector<std::string> FeatureNames() const;
   std::vector<double> InputScales() const;
@@ -109,5 +138,6 @@ class HoldBallMdp {
 
 static_assert(MoveMdp<HoldBallMdp>);
 static_assert(rl::FailureRiskMdp<HoldBallMdp>);
+static_assert(rl::TerminalCostMdp<HoldBallMdp>);
 
 }  // namespace stormer::skills

@@ -45,18 +45,33 @@ TEST(HoldBallMdpTest, PassesTheMdpConformanceSuite) {
   }
 }
 
-TEST(HoldBallMdpTest, ActionsAreTheKickGridAndOptionalDashes) {
-  EXPECT_EQ(Mdp().NumActions(), 536);
+TEST(HoldBallMdpTest, ActionsAreTheKickGridDashesAndExactKicks) {
+  HoldBallMdpSettings grid;
+  grid.exact_actions = false;
+  EXPECT_EQ(Mdp(grid).NumActions(), 536);
+  EXPECT_EQ(Mdp().NumActions(), 543);
   HoldBallMdpSettings s;
   s.dashes = true;
   const HoldBallMdp mdp = Mdp(s);
-  EXPECT_EQ(mdp.NumActions(), 538);
-  const HoldBallState st = mdp.Reset(2);
+  EXPECT_EQ(mdp.NumActions(), 545);
+  EXPECT_EQ(mdp.FirstExactAction(), 538);
+  const HoldBallState st = Make(mdp, {0.5, 0.2}, {0.3, -0.1}, {-3.0, 0.0});
   EXPECT_EQ(mdp.ActionCommand(st, 499).type, sim::CommandType::kKick);
   EXPECT_EQ(mdp.ActionCommand(st, 535).type, sim::CommandType::kTurn);
   EXPECT_EQ(mdp.ActionCommand(st, 536).type, sim::CommandType::kDash);
   EXPECT_DOUBLE_EQ(mdp.ActionCommand(st, 536).left.power, 50.0);
   EXPECT_DOUBLE_EQ(mdp.ActionCommand(st, 537).left.power, 100.0);
+  // The exact stop leaves the ball at rest (model); the placing kicks put it 0.6 / 0.85 m from
+  // the holder on the side away from the opponent (at -x here: the ball goes to +x).
+  HoldBallState next;
+  mdp.Successor(st, 538, &next);
+  EXPECT_LT(next.ball.vel.R(), 1e-9);
+  mdp.Successor(st, 539, &next);
+  EXPECT_NEAR((next.ball.pos - (st.player.pos + st.player.vel)).R(), 0.6, 1e-9);
+  EXPECT_GT(next.ball.pos.x, 0.5);
+  EXPECT_NEAR(next.ball.pos.y, 0.0, 1e-9);
+  mdp.Successor(st, 542, &next);
+  EXPECT_NEAR((next.ball.pos - st.player.pos).R(), 0.85, 1e-9);
 }
 
 TEST(HoldBallMdpTest, StartStatesMatchTheSampler) {
@@ -191,6 +206,13 @@ TEST(HoldBallMdpTest, FailureRiskMatchesMonteCarlo) {
   }
   EXPECT_GT(fails, 0);
   EXPECT_NEAR(mdp.FailureRisk(model), static_cast<double>(fails) / n, 0.08);
+  // The same kick on the last cycle: the model says S+ (t_max survived), priced at P(S-).
+  HoldBallState last = s;
+  last.t = 29;
+  mdp.Apply(last, kick, false, 0, &model);
+  ASSERT_EQ(model.terminal, rl::Terminal::kSuccess);
+  EXPECT_EQ(mdp.FailureRisk(model), 0.0);
+  EXPECT_NEAR(mdp.TerminalCost(model), static_cast<double>(fails) / n, 0.08);
   // A ball at rest well inside: no risk.
   mdp.Apply(Make(mdp, {0.5, 0.0}, {0, 0}, {4.0, 0.0}), sim::Command::Turn(0.0), false, 0, &model);
   EXPECT_EQ(mdp.FailureRisk(model), 0.0);
