@@ -205,8 +205,14 @@ void HoldBallMdp::Features(const State& s, double* out) const {
 }
 
 std::vector<std::string> HoldBallMdp::FeatureNames() const {
-  return {"ball_x_body", "ball_y_body", "ball_vx_body", "ball_vy_body",  "opp_x_body",
-          "opp_y_body",  "opp_vx_body", "opp_vy_body",  "remaining_time"};
+  std::vector<std::string> names = {"ball_x_body",  "ball_y_body", "ball_vx_body",
+                                    "ball_vy_body", "opp_x_body",  "opp_y_body",
+                                    "opp_vx_body",  "opp_vy_body", "remaining_time"};
+  if (settings_.opponent_body) {
+    names.push_back("opp_body_cos");
+    names.push_back("opp_body_sin");
+  }
+  return names;
 }
 
 std::vector<double> HoldBallMdp::InputScales() const {

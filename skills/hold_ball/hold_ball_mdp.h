@@ -18,11 +18,12 @@
 //   angle, at rest; opponent U[2, 5] m from the holder at a uniform bearing, body uniform, at
 //   rest, redrawn until the ball is farther than its kickable radius + 0.2 m; holder body
 //   uniform, at rest.
-// - Features (9, y-mirrored when the opponent's body-frame y < 0): ball position and velocity in
-//   the holder's body frame (4), opponent position and velocity in that frame (4), and the
-//   remaining time (t_max - t) / t_max [PROP: METHODS lists 8 inputs; survival to t_max needs
-//   the time]. Scales: ball position x1, ball velocity x0.5, opponent position x0.2, opponent
-//   velocity x1, time x1.
+// - Features (11, y-mirrored when the opponent's body-frame y < 0): ball position and velocity
+//   in the holder's body frame (4), opponent position and velocity in that frame (4), the
+//   remaining time (t_max - t) / t_max, and cos / sin of the opponent's body angle relative to
+//   the holder's [PROP: METHODS lists 8 inputs; survival to t_max needs the time, and the
+//   chaser's next command depends on its body angle]. Scales: ball position x1, ball velocity
+//   x0.5, opponent position x0.2, opponent velocity x1, time x1, body cos / sin x1.
 // - Failure risk (failure_risk): a non-terminal model successor carries P(S-) under the ball's
 //   kick noise and motion noise (64-point quadrature of skills/common/noise_quadrature.h; the
 //   ball's position offset k + m, and both players' motion noise), and a model successor that
@@ -61,9 +62,11 @@ struct HoldBallMdpSettings {
   double start_opp_clearance = 0.2;  // start: ball farther than the opponent's R_k + this, m
   bool failure_risk = true;          // price the ball's step noise in model successors
   bool player_noise_risk = true;     // the risk also prices both players' motion noise
-  bool opponent_body = false;        // 2 more features: cos, sin of the opponent's body angle
-                                     // relative to the holder's (the chaser's turn/dash choice)
-  ChaserSettings chaser;             // the opponent's policy
+  // 2 more features: cos, sin of the opponent's body angle relative to the holder's (what the
+  // chaser's turn-or-dash choice depends on). Measured (RTDP seed 1, progress set, cycles 0-7):
+  // 70-95 % with them against 83-88 % without.
+  bool opponent_body = true;
+  ChaserSettings chaser;  // the opponent's policy
 };
 
 /// A hold-ball state.

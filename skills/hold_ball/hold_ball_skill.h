@@ -20,7 +20,7 @@ namespace stormer::skills {
 /// The hold-ball skill. Not thread-safe (cached lookahead buffers): one per thread.
 class HoldBallSkill {
  public:
-  /// `nets` must fit the MDP (one net, 9 inputs); copied.
+  /// `nets` must fit the MDP (one net, 11 inputs by default); copied.
   HoldBallSkill(const sim::Params& params, const HoldBallMdpSettings& settings,
                 std::vector<rl::Net> nets);
 

@@ -164,6 +164,7 @@ TEST(HoldBallMdpTest, ModelSuccessorHoldsTheChasersReaction) {
 
 TEST(HoldBallMdpTest, MirroredStatesHaveTheSameFeatures) {
   const HoldBallMdp mdp = Mdp();
+  ASSERT_EQ(mdp.NumFeatures(), 11);
   rl::Rng rng(5);
   for (int i = 0; i < 200; ++i) {
     HoldBallState s = Make(mdp, {rng.Uniform(-1, 1), rng.Uniform(-1, 1)},
@@ -171,21 +172,27 @@ TEST(HoldBallMdpTest, MirroredStatesHaveTheSameFeatures) {
                            {rng.Uniform(-5, 5), rng.Uniform(-5, 5)}, 0.0, i % 30);
     s.player.body = rng.Uniform(-3, 3);
     s.opponent.vel = {rng.Uniform(-1, 1), rng.Uniform(-1, 1)};
+    s.opponent.body = rng.Uniform(-3, 3);
     HoldBallState m = s;
     m.player.body = -s.player.body;
     m.ball.pos.y = -s.ball.pos.y;
     m.ball.vel.y = -s.ball.vel.y;
     m.opponent.pos.y = -s.opponent.pos.y;
     m.opponent.vel.y = -s.opponent.vel.y;
-    double f[9], g[9];
+    m.opponent.body = -s.opponent.body;
+    double f[11], g[11];
     mdp.Features(s, f);
     mdp.Features(m, g);
-    for (int k = 0; k < 9; ++k) EXPECT_NEAR(f[k], g[k], 1e-12) << k;
+    for (int k = 0; k < 11; ++k) EXPECT_NEAR(f[k], g[k], 1e-12) << k;
     EXPECT_GE(f[5], 0.0);
     EXPECT_NEAR(f[8], (30.0 - i % 30) / 30.0, 1e-12);
   }
-  EXPECT_EQ(mdp.FeatureNames().size(), 9u);
-  EXPECT_EQ(mdp.InputScales().size(), 9u);
+  EXPECT_EQ(mdp.FeatureNames().size(), 11u);
+  EXPECT_EQ(mdp.InputScales().size(), 11u);
+  HoldBallMdpSettings nine;
+  nine.opponent_body = false;
+  EXPECT_EQ(Mdp(nine).NumFeatures(), 9);
+  EXPECT_EQ(Mdp(nine).FeatureNames().size(), 9u);
 }
 
 TEST(HoldBallMdpTest, FailureRiskMatchesMonteCarlo) {

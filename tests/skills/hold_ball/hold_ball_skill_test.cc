@@ -78,8 +78,8 @@ TEST(HoldBallSkillTest, OneShortRtdpCycleTrains) {
   EXPECT_EQ(st.trials, 5);
   EXPECT_GT(st.updates, 0);
   EXPECT_EQ(st.successes + st.failures + st.timeouts, 5);
-  const double x[9] = {0.6, 0.2, 0.0, 0.0, 2.0, 1.0, 0.0, 0.0, 0.5};
-  Eigen::Map<const Eigen::VectorXd> in(x, 9);
+  const double x[11] = {0.6, 0.2, 0.0, 0.0, 2.0, 1.0, 0.0, 0.0, 0.5, 1.0, 0.0};
+  Eigen::Map<const Eigen::VectorXd> in(x, 11);
   rl::NetWorkspace ws;
   EXPECT_NE(fresh[0].Value(in, &ws), rtdp.nets()[0].Value(in, &ws));
 }
