@@ -46,6 +46,21 @@ DribbleState DribbleMdp::Reset(uint64_t seed) const {
     s.target.x = rng.Uniform(settings_.start_target_min, settings_.target_distance);
   }
   const sim::PlayerType& type = s.player.type;
+  if (settings_.start_broad) {
+    auto disc = [&rng](double r) {
+      for (;;) {
+        const sim::Vec2 v{rng.Uniform(-1.0, 1.0), rng.Uniform(-1.0, 1.0)};
+        if (v.R2() <= 1.0) return v * r;
+      }
+    };
+    s.player.body = rng.Uniform(-sim::kPi, sim::kPi);
+    s.player.body_pending = s.player.body;
+    s.player.vel = disc(std::min(1.0, type.player_speed_max));
+    s.ball.pos = disc(settings_.start_broad_ball);
+    s.ball.vel = disc(1.0);
+    s.terminal = ClassifyWorld(s.ball, s.player, s.target);
+    return s;
+  }
   const double rel = rng.Uniform(settings_.start_rel_dist_min, settings_.start_rel_dist_max);
   s.ball.pos = sim::Vec2::Polar(type.player_size + params_.ball_size + rel * type.kickable_margin,
                                 rng.Uniform(-sim::kPi, sim::kPi));

@@ -49,6 +49,11 @@ struct DribbleMdpSettings {
   // Training curriculum: with start_target_min < target_distance the start's target distance is
   // U[start_target_min, target_distance] (the test sets keep the fixed 8 m: default).
   double start_target_min = 8.0;
+  // Training only: broad starts (ball anywhere within start_broad_ball m of the player with a
+  // velocity in a disc of radius 1 m/cycle, player velocity in a disc of 1 m/cycle, body angle
+  // relative to delta uniform), so that a value net sees the states a dribble passes through.
+  bool start_broad = false;
+  double start_broad_ball = 2.0;
 };
 
 /// A dribble state (the MDP frame: target at (target_distance, 0)).

@@ -76,6 +76,20 @@ TEST(DribbleMdpTest, StartStatesMatchTheSampler) {
     lo = std::min(lo, x);
   }
   EXPECT_LT(lo, 2.0);
+  // Broad training starts: the ball anywhere within 2 m, moving; terminal states classified.
+  DribbleMdpSettings broad;
+  broad.start_broad = true;
+  const DribbleMdp wide = Mdp(broad);
+  double far = 0.0;
+  for (uint64_t seed = 1; seed <= 500; ++seed) {
+    const DribbleState s = wide.Reset(seed);
+    const double d = (s.ball.pos - s.player.pos).R();
+    ASSERT_LE(d, 2.0 + 1e-12);
+    ASSERT_LE(s.ball.vel.R(), 1.0 + 1e-12);
+    ASSERT_EQ(s.terminal, wide.ClassifyWorld(s.ball, s.player, s.target));
+    far = std::max(far, d);
+  }
+  EXPECT_GT(far, 1.5);
 }
 
 TEST(DribbleMdpTest, SuccessAndFailureByHand) {
