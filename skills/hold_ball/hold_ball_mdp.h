@@ -46,9 +46,11 @@ namespace stormer::skills {
 
 /// Settings of the hold-ball MDP (defaults: METHODS.md §1.7).
 struct HoldBallMdpSettings {
-  int max_steps = 30;      // t_max: cycles to survive
-  double step_cost = 0.0;  // c_step (0: J = P(losing); 0.002 prefers ... fewer steps)
-  bool dashes = false;     // actions 536, 537: dash 50, dash 100
+  int max_steps = 30;  // t_max: cycles to survive
+  // c_step: 0 makes J the probability of losing the ball. Measured with 0.002 (RTDP seed 1): the
+  // progress-set rate fell from 91 % after the first cycle to 73-84 %; with 0 it rose to 95 %.
+  double step_cost = 0.0;
+  bool dashes = false;  // actions 536, 537: dash 50, dash 100
   // Exact placing kicks (after the grid and the dashes): stop the ball (departure velocity 0),
   // and place it at radius {0.6, 0.85} m from the holder's next position on the side away from
   // the opponent's next position, at angle offsets {0, +40, -40} deg (departure velocity = the
