@@ -53,6 +53,13 @@ struct StopBallMdpSettings {
   double start_rel_dist_max = 1.0;
   double start_speed_min = 1.0;  // start: ball speed range, m/cycle (clipped to ball_speed_max)
   double start_speed_max = 2.7;
+  // Measured on the benchmark set (RTDP, 20 hidden, lr 0.3, 10 cycles of 500 trials, seed 1):
+  // - exact_actions: 99.4 % with, 99.5 % without (no measurable gain; kept: the shortcut and
+  //   the skill use them, and they settle a ball resting outside the S+ disc in one kick);
+  // - settle_speed 1.0 (settle at the full S+ speed) left balls parked outside the S+ disc until
+  //   the timeout (3 timeouts); 0.7 removed them;
+  // - with settle_speed 1.0 still: price_noise off 97.2 % (28 balls lost, all on the first or
+  //   second kick) against 99.3 % on; miss_cost 0.3: 98.7 % (10 timeouts) against 99.3 % with 1.
   bool exact_actions = true;  // actions 536 (exact stop) and 537 (exact settle)
   double settle_depth = 0.1;  // settle: the ball ends this far inside the S+ disc, m
   double settle_speed = 0.7;  // settle: departure speed at most this x max_residual_speed
