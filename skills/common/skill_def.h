@@ -64,6 +64,9 @@ struct MoveSkillSpec {
   std::vector<std::string> bench_variants = {""};               // the benchmark's default variants
   std::function<std::string(const std::string& variant)> task;  // default: name (+ "-" variant)
   std::function<M(const sim::Params& params, const std::string& variant)> make_mdp;
+  // The MDP training learns on, if other than make_mdp's (e.g. a curriculum of start states;
+  // same features). Evaluation and benchmarks always use make_mdp's.
+  std::function<M(const sim::Params& params, const std::string& variant)> make_train_mdp;
   std::function<std::unique_ptr<MovePolicy<typename M::State>>(const M* mdp)> make_baseline;
   std::function<std::string(const M& mdp)> describe_mdp;  // every MDP setting as text
   SkillTrainSettings defaults;                            // the shipped nets' settings
@@ -92,14 +95,23 @@ SkillDef MakeMoveSkillDef(const MoveSkillSpec<M>& spec) {
     info.task = task(variant);
     info.variants = spec.variants;
     info.encodings = {""};
-    info.mdp_description = spec.describe_mdp(spec.make_mdp(sim::LoadPreset(s.preset), variant));
+    const sim::Params params = sim::LoadPreset(s.preset);
+    info.mdp_description = spec.describe_mdp(spec.make_mdp(params, variant));
+    if (spec.make_train_mdp) {
+      info.mdp_description +=
+          " | training: " + spec.describe_mdp(spec.make_train_mdp(params, variant));
+    }
     info.references = spec.references;
     return info;
   };
   d.train = [spec](const SkillTrainSettings& s, const rl::SettingsTable<SkillTrainSettings>& table,
                    const MoveTrainInfo& info, const rl::TrainingCallbacks& callbacks) {
-    const M mdp = spec.make_mdp(sim::LoadPreset(s.preset), s.variant);
-    return TrainMove(mdp, s, table, info, callbacks);
+    const sim::Params params = sim::LoadPreset(s.preset);
+    const M mdp = spec.make_mdp(params, s.variant);
+    const M train_mdp = spec.make_train_mdp ? spec.make_train_mdp(params, s.variant) : mdp;
+    const std::unique_ptr<MovePolicy<typename M::State>> teacher =
+        s.warm_start_episodes > 0 ? spec.make_baseline(&train_mdp) : nullptr;
+    return TrainMove(mdp, s, table, info, callbacks, {}, &train_mdp, teacher.get());
   };
   d.benchmark = [spec, task](const SkillBenchJob& job) {
     const M mdp = spec.make_mdp(job.params, job.variant);

@@ -106,6 +106,17 @@ rl::SettingsTable<S> SkillTrainTable(const MoveTrainInfo& info, const std::strin
     t.push_back(rl::TextSetting<S>("encoding", "--encoding", "state encoding of the value nets",
                                    kAll, &S::encoding, info.encodings));
   }
+  t.push_back(rl::SwitchSetting<S>("keep_best", "--keep-best",
+                                   "write the nets of the best progress-set cycle (0 or 1)", kAll,
+                                   &S::keep_best));
+  t.back().is_switch = false;  // takes a value: 0 or 1
+  t.push_back(rl::NumberSetting<S, int>(
+      "warm_start_episodes", "--warm-start",
+      "first fit the nets to the baseline's cost-to-go over this many episodes (0 = off)", kAll,
+      &S::warm_start_episodes, 0, 1000000));
+  t.push_back(rl::NumberSetting<S, int>("warm_start_epochs", "--warm-start-epochs",
+                                        "Rprop epochs of the warm-start fit", kAll,
+                                        &S::warm_start_epochs, 1, 100000));
   t.push_back(rl::TextSetting<S>("out", "--out", "net file (default <task>-<preset>.net)",
                                  kShownCommand, &S::out));
   t.push_back(rl::TextSetting<S>("checkpoint", "--checkpoint", "checkpoint (default <out>.ckpt)",

@@ -18,11 +18,13 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "librl/eval.h"
+#include "librl/fit.h"
 #include "librl/fitted_value_iteration.h"
 #include "librl/net.h"
 #include "librl/net_file.h"
@@ -61,6 +63,10 @@ struct SkillTrainSettings {
   double timeout_target = 1.0;   // [resume] RTDP target of the state a trial is cut in (< 0 off)
   int eval_states = 300;         // [resume] progress-set episodes per cycle (held-out set 0)
   std::string encoding;          // [resume] a move's state encoding (kick: K5 or K4), or ""
+  bool keep_best = false;        // [resume] write the nets of the best progress-set cycle
+  int warm_start_episodes = 0;   // [resume] first fit fresh nets to the baseline's Monte-Carlo
+                                 // cost-to-go over this many training episodes (0 = off)
+  int warm_start_epochs = 200;   // [resume] Rprop epochs of that fit
   std::string out;               // net file; "" = <task>-<preset label>.net
   std::string checkpoint;        // checkpoint; "" = out + ".ckpt"
   std::string curve_csv;         // learning-curve CSV; "" = out minus ".net" plus ".csv"
@@ -106,15 +112,72 @@ rl::RtdpSettings SkillRtdpSettings(const SkillTrainSettings& s);
 /// The fitted-value-iteration settings of a run: the run's seed, states per loop, epochs, caps.
 rl::FviSettings SkillFviSettings(const SkillTrainSettings& s);
 
+/// DeriveSeed tags of the warm start's episodes (start states, noise).
+inline constexpr uint64_t kWarmStartTag = 0x5741524D;       // "WARM"
+inline constexpr uint64_t kWarmStartNoiseTag = 0x574E4F49;  // "WNOI"
+
+/// The warm start: runs `teacher` (a clone of it) for `episodes` noisy episodes from training
+/// starts mdp.Reset(DeriveSeed(seed, kWarmStartTag, e)) (noise from DeriveSeed(seed,
+/// kWarmStartNoiseTag, e)), labels every visited non-terminal state with its Monte-Carlo
+/// cost-to-go (0 into S+, 1 into S- or at a timeout, plus c_step per step before; capped at
+/// 0.95, inside the logistic range) and fits each net to its states (rl::NetIndexOf) with
+/// `epochs` of Rprop. Deterministic: a pure function of its arguments.
+template <MoveMdp M>
+void WarmStartNets(const M& mdp, const MovePolicy<typename M::State>& teacher, int episodes,
+                   int epochs, uint64_t seed, std::vector<rl::Net>* nets) {
+  const std::unique_ptr<MovePolicy<typename M::State>> policy = teacher.Clone();
+  const int features = mdp.NumFeatures();
+  std::vector<std::vector<double>> inputs(nets->size());
+  std::vector<std::vector<double>> targets(nets->size());
+  std::vector<double> x(static_cast<size_t>(features));
+  for (int e = 0; e < episodes; ++e) {
+    typename M::State s = mdp.Reset(rl::DeriveSeed(seed, kWarmStartTag, e));
+    typename M::State next;
+    rl::Rng noise(rl::DeriveSeed(seed, kWarmStartNoiseTag, e));
+    std::vector<typename M::State> visited;
+    rl::Terminal end = mdp.Classify(s);
+    for (int t = 0; t < mdp.MaxSteps() && end == rl::Terminal::kNone; ++t) {
+      visited.push_back(s);
+      mdp.Apply(s, policy->Act(s), true, noise.NextU64(), &next);
+      s = next;
+      end = mdp.Classify(s);
+    }
+    double g = end == rl::Terminal::kSuccess ? 0.0 : 1.0;
+    for (auto it = visited.rbegin(); it != visited.rend(); ++it) {
+      const int k = rl::NetIndexOf(mdp, *it);
+      mdp.Features(*it, x.data());
+      inputs[k].insert(inputs[k].end(), x.begin(), x.end());
+      targets[k].push_back(std::min(0.95, g));
+      g += mdp.StepCost();
+    }
+  }
+  rl::BatchGradient engine;
+  for (size_t k = 0; k < nets->size(); ++k) {
+    const int n = static_cast<int>(targets[k].size());
+    if (n == 0) continue;
+    rl::Dataset data;
+    data.inputs = Eigen::Map<const Eigen::MatrixXd>(inputs[k].data(), features, n);
+    data.targets = Eigen::Map<const Eigen::MatrixXd>(targets[k].data(), 1, n);
+    rl::Rprop rprop((*nets)[k].num_params(), rl::RpropSettings{});
+    rl::FitRprop(data, epochs, &(*nets)[k], &rprop, &engine);
+  }
+}
+
 /// Trains (or resumes) the value nets of `mdp` (built for the run's variant and encoding) with
 /// the resolved settings `s`; see the file comment. `secondary` (optional) marks successes that
-/// also pass the move's secondary test (info.secondary_name). Throws what rl::RunTraining throws
-/// and rl::SettingError for a checkpoint of other settings.
+/// also pass the move's secondary test (info.secondary_name). `train_mdp` (optional) is the MDP
+/// the trainer learns on when it differs from the evaluated one (e.g. a curriculum of start
+/// states; same features). `warm_policy` (a policy acting on train_mdp states; needed when
+/// s.warm_start_episodes > 0) is the teacher of the warm start (WarmStartNets). Throws what
+/// rl::RunTraining throws and rl::SettingError for a checkpoint of other settings.
 template <MoveMdp M>
 SkillTrainResult TrainMove(const M& mdp, const SkillTrainSettings& s,
                            const rl::SettingsTable<SkillTrainSettings>& table,
                            const MoveTrainInfo& info, const rl::TrainingCallbacks& callbacks = {},
-                           const std::function<bool(const typename M::State&)>& secondary = {}) {
+                           const std::function<bool(const typename M::State&)>& secondary = {},
+                           const M* train_mdp = nullptr,
+                           const MovePolicy<typename M::State>* warm_policy = nullptr) {
+  const M& trained = train_mdp != nullptr ? *train_mdp : mdp;
   if (s.threads > 0) omp_set_num_threads(s.threads);
   const uint64_t params_hash = sim::ParamsHash(mdp.params());
   rl::TrainingRunSpec spec;
@@ -151,6 +214,7 @@ SkillTrainResult TrainMove(const M& mdp, const SkillTrainSettings& s,
   spec.plot.x_label =
       s.trainer == "fvi" ? "fitted patterns (states x loops)" : "updates (backed-up states)";
   spec.plot.references = info.references;
+  spec.keep_best = s.keep_best;
 
   const std::vector<typename M::State> starts = rl::HeldOutStarts(mdp, 0, s.eval_states);
   const auto evaluate = [&](const std::vector<rl::Net>& nets) {
@@ -166,12 +230,12 @@ SkillTrainResult TrainMove(const M& mdp, const SkillTrainSettings& s,
     return e;
   };
   const auto net_file = [&](const std::vector<rl::Net>& nets,
-                            const std::vector<rl::CurvePoint>& curve, bool complete) {
+                            const std::vector<rl::CurvePoint>& curve, const rl::CurvePoint& last,
+                            bool complete) {
     rl::NetFile file;
     file.nets = nets;
     file.feature_names = mdp.FeatureNames();
     file.params_hash = params_hash;
-    const rl::CurvePoint last = curve.empty() ? rl::CurvePoint{} : curve.back();
     char ci[64];
     std::snprintf(ci, sizeof ci, "[%.4f, %.4f]", last.progress.ci95.lo, last.progress.ci95.hi);
     file.metadata = {{"task", info.task}};
@@ -181,7 +245,8 @@ SkillTrainResult TrainMove(const M& mdp, const SkillTrainSettings& s,
     }
     file.metadata.insert(file.metadata.end(),
                          {{"status", complete ? "complete" : "interrupted"},
-                          {"cycles_done", std::to_string(last.cycle)},
+                          {"cycles_done", std::to_string(curve.empty() ? 0 : curve.back().cycle)},
+                          {"selected_cycle", std::to_string(last.cycle)},
                           {"updates", std::to_string(last.updates)},
                           {"final_progress_success", rl::ExactText(last.progress.rate)},
                           {"final_progress_ci95", ci},
@@ -195,15 +260,18 @@ SkillTrainResult TrainMove(const M& mdp, const SkillTrainSettings& s,
   SkillTrainResult result;
   result.settings = s;
   std::vector<rl::Net> nets = MakeValueNets(mdp, ParseHidden(s.hidden), s.init_range, s.seed);
-  if (s.trainer == "fvi") {
-    rl::FittedValueIteration<M> fvi(&mdp, std::move(nets), SkillFviSettings(s));
-    result.run = rl::RunTraining(&fvi, spec, evaluate, net_file, callbacks);
-    result.nets = fvi.nets();
-  } else {
-    rl::Rtdp<M> rtdp(&mdp, std::move(nets), SkillRtdpSettings(s));
-    result.run = rl::RunTraining(&rtdp, spec, evaluate, net_file, callbacks);
-    result.nets = rtdp.nets();
+  if (s.warm_start_episodes > 0 && !s.resume) {  // (a resumed run restores its nets)
+    if (warm_policy == nullptr) throw SkillError(info.task + ": no warm-start teacher");
+    WarmStartNets(trained, *warm_policy, s.warm_start_episodes, s.warm_start_epochs, s.seed, &nets);
   }
+  if (s.trainer == "fvi") {
+    rl::FittedValueIteration<M> fvi(&trained, std::move(nets), SkillFviSettings(s));
+    result.run = rl::RunTraining(&fvi, spec, evaluate, net_file, callbacks);
+  } else {
+    rl::Rtdp<M> rtdp(&trained, std::move(nets), SkillRtdpSettings(s));
+    result.run = rl::RunTraining(&rtdp, spec, evaluate, net_file, callbacks);
+  }
+  result.nets = result.run.nets;
   return result;
 }
 

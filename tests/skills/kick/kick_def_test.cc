@@ -140,6 +140,36 @@ TEST_F(KickDefTest, SameWeightsForAnyThreadCountAndBothTrainers) {
   omp_set_num_threads(omp_get_num_procs());
 }
 
+TEST_F(KickDefTest, KeepBestWritesTheBestCycleAndResumesBitForBit) {
+  SkillTrainSettings s = Tiny("best", 4);
+  s.variant = "2.5";  // a class whose progress rate moves between cycles
+  s.keep_best = true;
+  const SkillTrainResult straight = TrainSkill(KickSkillDef(), s);
+  int best = 1;
+  for (const rl::CurvePoint& p : straight.run.curve) {
+    if (p.progress.rate > straight.run.curve[best - 1].progress.rate) best = p.cycle;
+  }
+  EXPECT_EQ(straight.run.selected_cycle, best);
+  const rl::NetFile file = rl::LoadNetFile(s.out);
+  EXPECT_EQ(file.Metadata("selected_cycle"), std::to_string(best));
+  // The nets of that cycle: a plain run stopped there has them.
+  SkillTrainSettings plain = Tiny("plain", best);
+  plain.variant = "2.5";
+  ExpectSameNets(file.nets, TrainSkill(KickSkillDef(), plain).nets);
+  // Interrupted after cycle 1 and resumed: the same file.
+  std::atomic<bool> stop{false};
+  rl::TrainingCallbacks callbacks;
+  callbacks.stop = &stop;
+  callbacks.progress = [&stop](const rl::CurvePoint&) { stop = true; };
+  SkillTrainSettings again = s;
+  again.out = (dir_ / "again.net").string();
+  EXPECT_TRUE(TrainSkill(KickSkillDef(), again, callbacks).run.stopped);
+  again.resume = true;
+  const SkillTrainResult resumed = TrainSkill(KickSkillDef(), again);
+  EXPECT_EQ(resumed.run.selected_cycle, best);
+  ExpectSameNets(rl::LoadNetFile(again.out).nets, file.nets);
+}
+
 TEST_F(KickDefTest, CheckpointOfOtherSettingsIsRefusedNamingTheFile) {
   TrainSkill(KickSkillDef(), Tiny("a", 1));
   SkillTrainSettings other = Tiny("a", 2);

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Retrains the nets shipped in data/nets/ (or in the directory given as $1) with the documented
+# commands: every move with its skill-table defaults (the settings of the shipped nets), seed 1,
+# under both presets. Deterministic: the same command writes the same weights on any machine
+# and for any --threads. Kick speed classes take 10 cycles (3.0: 20), as the README says.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+out=${1:-$root/data/nets}
+bin=$root/build/bin
+mkdir -p "$out"
+for preset in v19 paper; do
+  for class in 1.0 2.0 2.5 3.0; do
+    [ "$preset" = paper ] && [ "$class" = 3.0 ] && continue  # ball_speed_max 2.7
+    cycles=10
+    [ "$class" = 3.0 ] && cycles=20
+    "$bin/train-kick" --class "$class" --preset "$preset" --cycles "$cycles" --quiet \
+      --out "$out/kick-$class-$preset.net"
+  done
+  for move in intercept go-to-position dribble hold-ball; do
+    "$bin/train-skill" --skill "$move" --preset "$preset" --quiet --out "$out/$move-$preset.net"
+  done
+  "$bin/train-skill" --skill stop-ball --variant 0.1 --preset "$preset" --quiet \
+    --out "$out/stop-ball-$preset.net"
+  "$bin/train-skill" --skill stop-ball --variant 0.5 --preset "$preset" --quiet \
+    --out "$out/stop-ball-0.5-$preset.net"
+done
+rm -f "$out"/*.ckpt
