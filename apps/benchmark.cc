@@ -214,6 +214,34 @@ int main(int argc, char** argv) {
       if (!json) std::printf("%s", skills::TrainBenchTable(train_rows).c_str());
       std::fflush(stdout);
     }
+    if (train_skills.size() > 1) {
+      // The whole cost of learning every move: each move's total (or its only row).
+      skills::TrainBenchRow total;
+      total.task = "train-all";
+      total.preset = preset;
+      total.reached = true;
+      total.progress.rate = 1.0;
+      for (const skills::SkillDef* def : train_skills) {
+        const std::string prefix = "train-" + def->name;
+        const skills::TrainBenchRow* last = nullptr;
+        for (const skills::TrainBenchRow& r : all_train) {
+          if (r.task.rfind(prefix, 0) == 0) last = &r;
+        }
+        if (last == nullptr) continue;
+        total.threads = last->threads;
+        total.reached = total.reached && last->reached;
+        total.cycles += last->cycles;
+        total.updates += last->updates;
+        total.seconds += last->seconds;
+        if (last->progress.rate < total.progress.rate) total.progress = last->progress;
+      }
+      if (json) {
+        rows.push_back(skills::TrainBenchRowJson(total));
+      } else {
+        std::printf("\nevery move from fresh nets to its target, one after another:\n%s",
+                    skills::TrainBenchTable({total}).c_str());
+      }
+    }
     if (json) std::cout << rows.dump(1) << "\n";
     return 0;
   });

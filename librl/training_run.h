@@ -82,7 +82,14 @@ struct TrainingRunSpec {
   // may not be resumed. Default: every resume_metadata pair must match.
   std::function<void(const Metadata&, const std::string& file)> check_resume;
   std::vector<std::string> extra_columns;  // Extra curve columns (ProgressEvaluation::extra).
-  CurvePlot plot;                          // SVG title, axis label, reference lines.
+  // Keep the best cycle: the net file holds the nets of the cycle with the highest progress-set
+  // rate (the earliest of equals) instead of the last one's; the progress set then serves as a
+  // validation set, so figures must come from another held-out set.
+  bool keep_best = false;
+  // Wall time spent before the trainer's first cycle (e.g. a warm start), s: counted in the
+  // first cycle's time, so that the curve's seconds are the whole cost of learning.
+  double setup_seconds = 0.0;
+  CurvePlot plot;  // SVG title, axis label, reference lines.
 };
 
 // Hooks into a run. Both optional.
@@ -102,6 +109,8 @@ struct TrainingRunResult {
   int64_t updates = 0;            // Updates so far (including resumed ones).
   std::vector<CurvePoint> curve;  // One point per completed cycle.
   double wall_seconds = 0.0;      // Wall time, across resumes, s.
+  int selected_cycle = 0;         // The cycle whose nets were written (keep_best), else the last.
+  std::vector<Net> nets;          // Those nets.
 };
 
 // A mismatched checkpoint or an inconsistent one (what() names the file).
@@ -111,7 +120,9 @@ class TrainingRunError : public std::runtime_error {
 };
 
 // Runs (or resumes) the training; see the file comment. `evaluate` values the nets on the progress
-// set; `net_file` builds the net file from the nets, the curve and whether the run completed.
+// set; `net_file` builds the net file from the nets to write, the curve, the curve point of the
+// cycle those nets come from (the last, or the best with keep_best) and whether the run
+// completed.
 // Throws FileError (unreadable or corrupt checkpoint, unwritable output), TrainingRunError or
 // what check_resume throws.
 template <typename Trainer>
@@ -119,11 +130,15 @@ TrainingRunResult RunTraining(
     Trainer* trainer, const TrainingRunSpec& spec,
     const std::function<ProgressEvaluation(const std::vector<Net>&)>& evaluate,
     const std::function<NetFile(const std::vector<Net>&, const std::vector<CurvePoint>&,
-                                bool complete)>& net_file,
+                                const CurvePoint& selected, bool complete)>& net_file,
     const TrainingCallbacks& callbacks = {}) {
   using Clock = std::chrono::steady_clock;
   TrainingRunResult result;
   std::vector<CurvePoint>& curve = result.curve;
+  // keep_best: the best cycle so far and its nets (in the checkpoint as an encoded net file).
+  int best_cycle = 0;
+  double best_rate = -1.0;
+  std::vector<Net> best_nets;
   if (spec.resume) {
     const TrainerCheckpoint ckpt = LoadCheckpoint(spec.checkpoint);
     const std::string& file = spec.checkpoint;
@@ -160,7 +175,8 @@ TrainingRunResult RunTraining(
     result.resumed = true;
   }
 
-  const double seconds_before = curve.empty() ? 0.0 : curve.back().seconds;
+  double seconds_before = curve.empty() ? 0.0 : curve.back().seconds;
+  double pending_setup = curve.empty() ? spec.setup_seconds : 0.0;
   const Clock::time_point run_start = Clock::now();
   while (TrainerCycles(*trainer) < spec.cycles) {
     const Clock::time_point cycle_start = Clock::now();
@@ -181,12 +197,26 @@ TrainingRunResult RunTraining(
     p.extra = eval.extra;
     p.train_success = report.train_success;
     const Clock::time_point now = Clock::now();
-    p.cycle_seconds = std::chrono::duration<double>(now - cycle_start).count();
-    p.seconds = seconds_before + std::chrono::duration<double>(now - run_start).count();
+    p.cycle_seconds = pending_setup + std::chrono::duration<double>(now - cycle_start).count();
+    p.seconds = seconds_before + spec.setup_seconds * (result.resumed ? 0.0 : 1.0) +
+                std::chrono::duration<double>(now - run_start).count();
+    pending_setup = 0.0;
     curve.push_back(p);
+    if (spec.keep_best && p.progress.rate > best_rate) {
+      best_rate = p.progress.rate;
+      best_cycle = p.cycle;
+      best_nets = trainer->nets();
+    }
     Metadata metadata = {{spec.kind, spec.kind_version}};
     for (const auto& kv : spec.resume_metadata) metadata.push_back(kv);
     metadata.emplace_back("curve", CurveCsv(curve, spec.extra_columns, /*exact=*/true));
+    if (spec.keep_best) {
+      NetFile best;
+      best.nets = best_nets;
+      metadata.emplace_back("best_nets", EncodeNetFile(best));
+      metadata.emplace_back("best_cycle", std::to_string(best_cycle));
+      metadata.emplace_back("best_rate", ExactText(best_rate));
+    }
     trainer->SaveCheckpointFile(spec.checkpoint, spec.params_hash, std::move(metadata));
     if (callbacks.progress) callbacks.progress(p);
     if (callbacks.stop != nullptr && callbacks.stop->load() &&
@@ -196,7 +226,17 @@ TrainingRunResult RunTraining(
     }
   }
 
-  SaveNetFile(spec.out, net_file(trainer->nets(), curve, !result.stopped));
+  result.nets = trainer->nets();
+  result.selected_cycle = static_cast<int>(TrainerCycles(*trainer));
+  if (spec.keep_best && !best_nets.empty()) {
+    result.nets = best_nets;
+    result.selected_cycle = best_cycle;
+  }
+  const CurvePoint selected =
+      result.selected_cycle >= 1 && result.selected_cycle <= static_cast<int>(curve.size())
+          ? curve[static_cast<size_t>(result.selected_cycle - 1)]
+          : CurvePoint{};
+  SaveNetFile(spec.out, net_file(result.nets, curve, selected, !result.stopped));
   WriteFileAtomic(spec.curve_csv, CurveCsv(curve, spec.extra_columns));
   WriteFileAtomic(spec.curve_svg, CurveSvg(curve, spec.plot));
   result.cycles_done = TrainerCycles(*trainer);

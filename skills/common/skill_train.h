@@ -16,6 +16,7 @@
 #include <omp.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -262,7 +263,10 @@ SkillTrainResult TrainMove(const M& mdp, const SkillTrainSettings& s,
   std::vector<rl::Net> nets = MakeValueNets(mdp, ParseHidden(s.hidden), s.init_range, s.seed);
   if (s.warm_start_episodes > 0 && !s.resume) {  // (a resumed run restores its nets)
     if (warm_policy == nullptr) throw SkillError(info.task + ": no warm-start teacher");
+    const auto start = std::chrono::steady_clock::now();
     WarmStartNets(trained, *warm_policy, s.warm_start_episodes, s.warm_start_epochs, s.seed, &nets);
+    spec.setup_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   if (s.trainer == "fvi") {
     rl::FittedValueIteration<M> fvi(&trained, std::move(nets), SkillFviSettings(s));
