@@ -3,25 +3,29 @@
 # commands: every move with its skill-table defaults (the settings of the shipped nets), seed 1,
 # under both presets. Deterministic: the same command writes the same weights on any machine
 # and for any --threads. Kick speed classes take 10 cycles (3.0: 20), as the README says.
+# THREADS (default 1) sets --threads: one thread per run is the fastest on a loaded machine,
+# where every lookahead's thread team waits for a descheduled core.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$root/data/nets}
 bin=$root/build/bin
+threads=${THREADS:-1}
 mkdir -p "$out"
 for preset in v19 paper; do
   for class in 1.0 2.0 2.5 3.0; do
     [ "$preset" = paper ] && [ "$class" = 3.0 ] && continue  # ball_speed_max 2.7
     cycles=10
     [ "$class" = 3.0 ] && cycles=20
-    "$bin/train-kick" --class "$class" --preset "$preset" --cycles "$cycles" --quiet \
+    "$bin/train-kick" --class "$class" --preset "$preset" --cycles "$cycles" --threads "$threads" --quiet \
       --out "$out/kick-$class-$preset.net"
   done
   for move in intercept go-to-position dribble hold-ball; do
-    "$bin/train-skill" --skill "$move" --preset "$preset" --quiet --out "$out/$move-$preset.net"
+    "$bin/train-skill" --skill "$move" --preset "$preset" --threads "$threads" --quiet \
+      --out "$out/$move-$preset.net"
   done
-  "$bin/train-skill" --skill stop-ball --variant 0.1 --preset "$preset" --quiet \
+  "$bin/train-skill" --skill stop-ball --variant 0.1 --preset "$preset" --threads "$threads" --quiet \
     --out "$out/stop-ball-$preset.net"
-  "$bin/train-skill" --skill stop-ball --variant 0.5 --preset "$preset" --quiet \
+  "$bin/train-skill" --skill stop-ball --variant 0.5 --preset "$preset" --threads "$threads" --quiet \
     --out "$out/stop-ball-0.5-$preset.net"
 done
 rm -f "$out"/*.ckpt
