@@ -5,16 +5,12 @@
 #include <span>
 
 #include "libsim/step.h"
+#include "skills/common/move_world.h"
 
 namespace stormer::skills {
 namespace {
 
 constexpr uint64_t kResetStream = 0x44524942;  // "DRIB"
-
-sim::WorldState& ScratchWorld() {
-  thread_local sim::WorldState world;
-  return world;
-}
 
 }  // namespace
 
@@ -87,18 +83,8 @@ rl::Terminal DribbleMdp::ClassifyWorld(const sim::Ball& ball, const sim::Player&
 
 void DribbleMdp::Apply(const State& s, const sim::Command& command, bool noise, uint64_t noise_seed,
                        State* out) const {
-  sim::WorldState& w = ScratchWorld();
-  w.num_players = 1;
-  w.players[0] = s.player;
-  w.ball = s.ball;
-  w.mode = sim::PlayMode::kPlayOn;
-  w.time = s.t;
-  w.referee = sim::RefereeState{};
-  w.wind = {};
-  w.wind_rand = 0.0;
-  if (noise) w.rng.Seed(noise_seed);
-  sim::Step(params_, &w, std::span<const sim::Command>(&command, 1),
-            {.noise = noise, .referee = false});
+  sim::WorldState& w = MoveScratchWorld(s.player, nullptr, s.ball, s.t, noise, noise_seed);
+  StepMoveWorld(params_, &w, std::span<const sim::Command>(&command, 1), noise);
   out->ball = w.ball;
   out->player = w.players[0];
   out->target = s.target;

@@ -7,17 +7,13 @@
 
 #include "libsim/geometry.h"
 #include "libsim/step.h"
+#include "skills/common/move_world.h"
 #include "skills/common/noise_quadrature.h"
 
 namespace stormer::skills {
 namespace {
 
 constexpr uint64_t kResetStream = 0x47325053;  // "G2PS"
-
-sim::WorldState& ScratchWorld() {
-  thread_local sim::WorldState world;
-  return world;
-}
 
 }  // namespace
 
@@ -84,20 +80,12 @@ rl::Terminal GoToPositionMdp::Classify(const State& s) const {
 
 void GoToPositionMdp::Apply(const State& s, const sim::Command& c, bool noise, uint64_t seed,
                             State* out) const {
-  sim::WorldState& w = ScratchWorld();
-  w.num_players = s.has_opponent ? 2 : 1;
-  w.players[0] = s.player;
-  if (s.has_opponent) w.players[1] = s.opponent;
   // The ball is parked far away at rest (it does not move and touches no one).
-  w.ball = sim::Ball{};
-  w.ball.pos = {0.0, -60.0};
-  w.mode = sim::PlayMode::kPlayOn;
-  w.time = s.t;
-  w.referee = sim::RefereeState{};
-  w.wind = {};
-  w.wind_rand = 0.0;
-  if (noise) w.rng.Seed(seed);
-  sim::Step(params_, &w, std::span<const sim::Command>(&c, 1), {.noise = noise, .referee = false});
+  sim::Ball parked;
+  parked.pos = {0.0, -60.0};
+  sim::WorldState& w =
+      MoveScratchWorld(s.player, s.has_opponent ? &s.opponent : nullptr, parked, s.t, noise, seed);
+  StepMoveWorld(params_, &w, std::span<const sim::Command>(&c, 1), noise);
   out->player = w.players[0];
   out->has_opponent = s.has_opponent;
   out->opponent = s.has_opponent ? w.players[1] : s.opponent;

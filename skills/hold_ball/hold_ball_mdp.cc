@@ -7,6 +7,7 @@
 
 #include "libsim/geometry.h"
 #include "libsim/step.h"
+#include "skills/common/move_world.h"
 #include "skills/common/noise_quadrature.h"
 #include "skills/kick/kick_mdp.h"
 
@@ -14,11 +15,6 @@ namespace stormer::skills {
 namespace {
 
 constexpr uint64_t kResetStream = 0x484F4C44;  // "HOLD"
-
-sim::WorldState& ScratchWorld() {
-  thread_local sim::WorldState world;
-  return world;
-}
 
 }  // namespace
 
@@ -88,21 +84,10 @@ sim::Command HoldBallMdp::ActionCommand(const State& s, int action) const {
 
 void HoldBallMdp::Apply(const State& s, const sim::Command& command, bool noise,
                         uint64_t noise_seed, State* out) const {
-  sim::WorldState& w = ScratchWorld();
-  w.num_players = 2;
-  w.players[0] = s.player;
-  w.players[1] = s.opponent;
-  w.ball = s.ball;
-  w.mode = sim::PlayMode::kPlayOn;
-  w.time = s.t;
-  w.referee = sim::RefereeState{};
-  w.wind = {};
-  w.wind_rand = 0.0;
-  if (noise) w.rng.Seed(noise_seed);
+  sim::WorldState& w = MoveScratchWorld(s.player, &s.opponent, s.ball, s.t, noise, noise_seed);
   const sim::Command commands[2] = {command,
                                     ChaserCommand(params_, s.opponent, s.ball, settings_.chaser)};
-  sim::Step(params_, &w, std::span<const sim::Command>(commands, 2),
-            {.noise = noise, .referee = false});
+  StepMoveWorld(params_, &w, std::span<const sim::Command>(commands, 2), noise);
   out->ball = w.ball;
   out->player = w.players[0];
   out->opponent = w.players[1];

@@ -7,19 +7,13 @@
 
 #include "libsim/geometry.h"
 #include "libsim/step.h"
+#include "skills/common/move_world.h"
 #include "skills/intercept/intercept_analytic.h"
 
 namespace stormer::skills {
 namespace {
 
 constexpr uint64_t kResetStream = 0x494E5443;  // "INTC"
-
-// A scratch world per thread: Step needs a WorldState, and building one per successor would
-// cost more than the step itself.
-sim::WorldState& ScratchWorld() {
-  thread_local sim::WorldState world;
-  return world;
-}
 
 }  // namespace
 
@@ -115,17 +109,8 @@ std::optional<sim::Command> InterceptMdp::Shortcut(const State& s, double* cost)
 
 void InterceptMdp::Apply(const State& s, const sim::Command& c, bool noise, uint64_t seed,
                          State* out) const {
-  sim::WorldState& w = ScratchWorld();
-  w.num_players = 1;
-  w.players[0] = s.player;
-  w.ball = s.ball;
-  w.mode = sim::PlayMode::kPlayOn;
-  w.time = s.t;
-  w.referee = sim::RefereeState{};
-  w.wind = {};
-  w.wind_rand = 0.0;
-  if (noise) w.rng.Seed(seed);
-  sim::Step(params_, &w, std::span<const sim::Command>(&c, 1), {.noise = noise, .referee = false});
+  sim::WorldState& w = MoveScratchWorld(s.player, nullptr, s.ball, s.t, noise, seed);
+  StepMoveWorld(params_, &w, std::span<const sim::Command>(&c, 1), noise);
   out->ball = w.ball;
   out->player = w.players[0];
   out->t = s.t + 1;

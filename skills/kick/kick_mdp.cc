@@ -8,19 +8,13 @@
 
 #include "libsim/geometry.h"
 #include "libsim/step.h"
+#include "skills/common/move_world.h"
 #include "skills/common/noise_quadrature.h"
 
 namespace stormer::skills {
 namespace {
 
 constexpr uint64_t kResetStream = 0x4B49434B;  // "KICK"
-
-// A scratch world per thread: Step needs a WorldState, and building one per successor would
-// cost more than the step itself.
-sim::WorldState& ScratchWorld() {
-  thread_local sim::WorldState world;
-  return world;
-}
 
 }  // namespace
 
@@ -105,18 +99,9 @@ bool KickMdp::IsSuccess(const State& s, sim::Vec2 u) const {
 
 void KickMdp::Transition(const State& s, const sim::Command& c, bool noise, uint64_t seed,
                          State* out) const {
-  sim::WorldState& w = ScratchWorld();
-  w.num_players = 1;
-  w.players[0] = s.player;
-  w.ball = s.ball;
-  w.mode = sim::PlayMode::kPlayOn;
-  w.time = s.t;
-  w.referee = sim::RefereeState{};
-  w.wind = {};
-  w.wind_rand = 0.0;
-  if (noise) w.rng.Seed(seed);
-  const sim::StepEvents ev = sim::Step(params_, &w, std::span<const sim::Command>(&c, 1),
-                                       {.noise = noise, .referee = false});
+  sim::WorldState& w = MoveScratchWorld(s.player, nullptr, s.ball, s.t, noise, seed);
+  const sim::StepEvents ev =
+      StepMoveWorld(params_, &w, std::span<const sim::Command>(&c, 1), noise);
   out->ball = w.ball;
   out->player = w.players[0];
   out->t = s.t + 1;

@@ -8,6 +8,7 @@
 
 #include "libsim/geometry.h"
 #include "libsim/step.h"
+#include "skills/common/move_world.h"
 #include "skills/common/noise_quadrature.h"
 #include "skills/kick/kick_mdp.h"
 
@@ -15,12 +16,6 @@ namespace stormer::skills {
 namespace {
 
 constexpr uint64_t kResetStream = 0x53544F50;  // "STOP"
-
-// A scratch world per thread (see KickMdp).
-sim::WorldState& ScratchWorld() {
-  thread_local sim::WorldState world;
-  return world;
-}
 
 }  // namespace
 
@@ -98,17 +93,8 @@ sim::Command StopBallMdp::ActionCommand(const State& s, int action) const {
 
 void StopBallMdp::Transition(const State& s, const sim::Command& c, bool noise, uint64_t seed,
                              State* out) const {
-  sim::WorldState& w = ScratchWorld();
-  w.num_players = 1;
-  w.players[0] = s.player;
-  w.ball = s.ball;
-  w.mode = sim::PlayMode::kPlayOn;
-  w.time = s.t;
-  w.referee = sim::RefereeState{};
-  w.wind = {};
-  w.wind_rand = 0.0;
-  if (noise) w.rng.Seed(seed);
-  sim::Step(params_, &w, std::span<const sim::Command>(&c, 1), {.noise = noise, .referee = false});
+  sim::WorldState& w = MoveScratchWorld(s.player, nullptr, s.ball, s.t, noise, seed);
+  StepMoveWorld(params_, &w, std::span<const sim::Command>(&c, 1), noise);
   out->ball = w.ball;
   out->player = w.players[0];
   out->t = s.t + 1;

@@ -1,0 +1,23 @@
+// The moves' scratch world; see move_world.h.
+#include "skills/common/move_world.h"
+
+namespace stormer::skills {
+
+sim::WorldState& MoveScratchWorld(const sim::Player& player, const sim::Player* second,
+                                  const sim::Ball& ball, int t, bool noise, uint64_t noise_seed) {
+  thread_local sim::WorldState world;
+  sim::WorldState& w = world;
+  w.num_players = second != nullptr ? 2 : 1;
+  w.players[0] = player;
+  if (second != nullptr) w.players[1] = *second;
+  w.ball = ball;
+  w.mode = sim::PlayMode::kPlayOn;
+  w.time = t;
+  w.referee = sim::RefereeState{};
+  w.wind = {};
+  w.wind_rand = 0.0;
+  if (noise) w.rng.Seed(noise_seed);
+  return w;
+}
+
+}  // namespace stormer::skills

@@ -1,0 +1,30 @@
+// The small world a move's transition steps: one or two players and the ball in libsim's
+// WorldState, play_on, no wind, no referee. Step needs a WorldState, and building one per model
+// successor would cost more than the step itself, so every move steps a per-thread scratch
+// world that MoveScratchWorld resets for the cycle (all that Step reads is overwritten; the
+// rest, such as the cycle counter, Step never reads with the referee off).
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "libsim/command.h"
+#include "libsim/params.h"
+#include "libsim/step.h"
+#include "libsim/world_state.h"
+
+namespace stormer::skills {
+
+/// The calling thread's scratch world, reset to `player` (index 0), `second` (index 1, if not
+/// null) and `ball`, play_on at time t, no wind, fresh referee memory; with `noise` its RNG is
+/// seeded with noise_seed.
+sim::WorldState& MoveScratchWorld(const sim::Player& player, const sim::Player* second,
+                                  const sim::Ball& ball, int t, bool noise, uint64_t noise_seed);
+
+/// One cycle of that world: sim::Step with every noise source on iff `noise`, no referee.
+inline sim::StepEvents StepMoveWorld(const sim::Params& params, sim::WorldState* world,
+                                     std::span<const sim::Command> commands, bool noise) {
+  return sim::Step(params, world, commands, {.noise = noise, .referee = false});
+}
+
+}  // namespace stormer::skills
