@@ -7,7 +7,9 @@
 // PHYSICS.md §2.
 //
 // Errors at this file boundary are ParamsError with a one-line "FILE:LINE: message".
-// ApplyConf works on a copy and assigns it only when the whole text was accepted.
+// ApplyConf works on a copy and assigns it only when the whole text was accepted. Every value
+// is checked against its valid range (the table's last column) as it is set; the pairs of
+// STORMER_PARAM_ORDER once the whole text was read.
 #include "libsim/params.h"
 
 #include <algorithm>
@@ -42,13 +44,13 @@ struct Entry {
 // The table rows with their fields: server parameters first, each group sorted by name.
 std::vector<Entry> BuildEntries() {
   std::vector<Entry> entries;
-#define STORMER_PARAM_ENTRY(is_player, kind, name, def, unit, doc) \
-  entries.push_back(                                               \
-      Entry{ParamInfo{#name, ParamKind::k##kind, is_player, unit, doc}, &Params::name});
-#define STORMER_SERVER_ENTRY(kind, name, def, unit, doc) \
-  STORMER_PARAM_ENTRY(false, kind, name, def, unit, doc)
-#define STORMER_PLAYER_ENTRY(kind, name, def, unit, doc) \
-  STORMER_PARAM_ENTRY(true, kind, name, def, unit, doc)
+#define STORMER_PARAM_ENTRY(is_player, kind, name, def, unit, doc, range) \
+  entries.push_back(                                                      \
+      Entry{ParamInfo{#name, ParamKind::k##kind, is_player, unit, doc, range}, &Params::name});
+#define STORMER_SERVER_ENTRY(kind, name, def, unit, doc, range) \
+  STORMER_PARAM_ENTRY(false, kind, name, def, unit, doc, range)
+#define STORMER_PLAYER_ENTRY(kind, name, def, unit, doc, range) \
+  STORMER_PARAM_ENTRY(true, kind, name, def, unit, doc, range)
   STORMER_SERVER_PARAMS(STORMER_SERVER_ENTRY)
   STORMER_PLAYER_PARAMS(STORMER_PLAYER_ENTRY)
 #undef STORMER_PLAYER_ENTRY
@@ -226,21 +228,109 @@ std::string_view Expected(ParamKind kind) {
   return "a value";
 }
 
+// The number a real or integer parameter holds (0 for booleans and strings, whose range is
+// kAnyValue).
+double NumericValue(const Params& params, const Entry& entry) {
+  if (const auto* f = std::get_if<double Params::*>(&entry.field)) return params.**f;
+  if (const auto* f = std::get_if<int Params::*>(&entry.field)) return params.**f;
+  return 0.0;
+}
+
+// "name = value is outside its valid range [lo, hi] (unit)".
+std::string RangeError(const Entry& entry, std::string_view value_text) {
+  std::string msg = std::string(entry.info.name) + " = " + std::string(value_text) +
+                    " is outside its valid range " + FormatRange(entry.info.range);
+  if (!entry.info.unit.empty()) msg += " (" + std::string(entry.info.unit) + ")";
+  return msg;
+}
+
+// Parses `value` for the entry and sets it if it is of the right kind and inside the range;
+// otherwise false with *error set and *params unchanged.
 bool SetEntry(Params* params, const Entry& entry, std::string_view value, std::string* error) {
+  enum class Result { kOk, kBadValue, kOutOfRange };
   struct Visitor {
     Params* p;
     std::string_view text;
-    bool operator()(double Params::*f) const { return ParseReal(text, &(p->*f)); }
-    bool operator()(int Params::*f) const { return ParseInt(text, &(p->*f)); }
-    bool operator()(bool Params::*f) const { return ParseBool(text, &(p->*f)); }
-    bool operator()(std::string Params::*f) const { return ParseString(text, &(p->*f)); }
+    const ParamRange& range;
+    Result operator()(double Params::*f) const {
+      double v = 0.0;
+      if (!ParseReal(text, &v)) return Result::kBadValue;
+      if (!range.Contains(v)) return Result::kOutOfRange;
+      p->*f = v;
+      return Result::kOk;
+    }
+    Result operator()(int Params::*f) const {
+      int v = 0;
+      if (!ParseInt(text, &v)) return Result::kBadValue;
+      if (!range.Contains(v)) return Result::kOutOfRange;
+      p->*f = v;
+      return Result::kOk;
+    }
+    Result operator()(bool Params::*f) const {
+      return ParseBool(text, &(p->*f)) ? Result::kOk : Result::kBadValue;
+    }
+    Result operator()(std::string Params::*f) const {
+      return ParseString(text, &(p->*f)) ? Result::kOk : Result::kBadValue;
+    }
   };
-  if (std::visit(Visitor{params, value}, entry.field)) return true;
+  const Result result = std::visit(Visitor{params, value, entry.info.range}, entry.field);
+  if (result == Result::kOk) return true;
   if (error != nullptr) {
-    *error = "bad value '" + std::string(value) + "' for " + std::string(entry.info.name) +
-             " (expected " + std::string(Expected(entry.info.kind)) + ")";
+    *error = result == Result::kOutOfRange
+                 ? RangeError(entry, value)
+                 : "bad value '" + std::string(value) + "' for " + std::string(entry.info.name) +
+                       " (expected " + std::string(Expected(entry.info.kind)) + ")";
   }
   return false;
+}
+
+// One STORMER_PARAM_ORDER pair: lower <= upper is required.
+struct OrderPair {
+  std::string_view lower_name;
+  std::string_view upper_name;
+  double Params::*lower;
+  double Params::*upper;
+};
+
+constexpr OrderPair kOrderPairs[] = {
+#define STORMER_ORDER_PAIR(lower, upper) {#lower, #upper, &Params::lower, &Params::upper},
+    STORMER_PARAM_ORDER(STORMER_ORDER_PAIR)
+#undef STORMER_ORDER_PAIR
+};
+
+// "lower = a is greater than upper = b" if the pair is out of order, else "".
+std::string OrderError(const Params& params, const OrderPair& pair) {
+  if (params.*(pair.lower) <= params.*(pair.upper)) return "";
+  return std::string(pair.lower_name) + " = " + FormatReal(params.*(pair.lower)) +
+         " is greater than " + std::string(pair.upper_name) + " = " +
+         FormatReal(params.*(pair.upper)) + " (they bound one range)";
+}
+
+// The first problem of params as ValidateParams reports it, with the index of the entry (or
+// of the pair's entries) it is about; "" if none.
+std::string FirstProblem(const Params& params, std::vector<size_t>* entries_involved) {
+  const std::vector<Entry>& entries = Entries();
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const Entry& e = entries[i];
+    if (e.info.kind != ParamKind::kReal && e.info.kind != ParamKind::kInt) continue;
+    const double v = NumericValue(params, e);
+    if (!std::isfinite(v) || !e.info.range.Contains(v)) {
+      entries_involved->assign(1, i);
+      return RangeError(e, FormatValue(params, e));
+    }
+  }
+  for (const OrderPair& pair : kOrderPairs) {
+    std::string error = OrderError(params, pair);
+    if (error.empty()) continue;
+    entries_involved->clear();
+    for (size_t i = 0; i < entries.size(); ++i) {
+      if (entries[i].info.name == pair.lower_name || entries[i].info.name == pair.upper_name) {
+        entries_involved->push_back(i);
+      }
+    }
+    return error;
+  }
+  return "";
 }
 
 // The line without its comment: `#` or `//` outside quotes starts a comment.
@@ -291,8 +381,9 @@ bool IsIdentifier(std::string_view s) {
   return true;
 }
 
-// Applies one non-blank, comment-free line to *params; false with *error on failure.
-bool ApplyLine(std::string_view line, Params* params, std::string* error) {
+// Applies one non-blank, comment-free line to *params; false with *error on failure. On
+// success *index is the index of the parameter set in Entries().
+bool ApplyLine(std::string_view line, Params* params, std::string* error, size_t* index) {
   const size_t sep = FindSeparator(line);
   if (sep == std::string_view::npos) {
     *error = "syntax error: expected 'name = value'";
@@ -327,6 +418,7 @@ bool ApplyLine(std::string_view line, Params* params, std::string* error) {
              ", not " + std::string(group) + "::" + std::string(name) + ")";
     return false;
   }
+  *index = static_cast<size_t>(entry - Entries().data());
   return SetEntry(params, *entry, value, error);
 }
 
@@ -384,8 +476,25 @@ std::string GetParam(const Params& params, std::string_view name) {
   return FormatValue(params, *entry);
 }
 
+std::string FormatRange(const ParamRange& range) {
+  if (range.IsUnrestricted()) return "any finite value";
+  auto bound = [](double v) {
+    if (std::isinf(v)) return std::string(v > 0 ? "inf" : "-inf");
+    return FormatReal(v);
+  };
+  return std::string(range.lo_open ? "(" : "[") + bound(range.lo) + ", " + bound(range.hi) +
+         (range.hi_open ? ")" : "]");
+}
+
+void ValidateParams(const Params& params) {
+  std::vector<size_t> involved;
+  const std::string problem = FirstProblem(params, &involved);
+  if (!problem.empty()) throw ParamsError(problem);
+}
+
 void ApplyConf(std::string_view text, std::string_view filename, Params* params) {
   Params result = *params;
+  std::vector<size_t> line_of(Entries().size(), 0);  // where each parameter was set (0: not)
   size_t line_number = 0;
   while (!text.empty() || line_number == 0) {
     ++line_number;
@@ -395,9 +504,21 @@ void ApplyConf(std::string_view text, std::string_view filename, Params* params)
     const std::string_view line = Trim(StripComment(raw));
     if (line.empty()) continue;
     std::string error;
-    if (!ApplyLine(line, &result, &error)) {
+    size_t index = 0;
+    if (!ApplyLine(line, &result, &error, &index)) {
       throw ParamsError(std::string(filename) + ":" + std::to_string(line_number) + ": " + error);
     }
+    line_of[index] = line_number;
+  }
+  // Pairs out of order (or a bad value the given Params already had): name the line of the
+  // later setting involved, or only the file if the text set none of them.
+  std::vector<size_t> involved;
+  const std::string problem = FirstProblem(result, &involved);
+  if (!problem.empty()) {
+    size_t line = 0;
+    for (size_t i : involved) line = std::max(line, line_of[i]);
+    throw ParamsError(std::string(filename) + (line > 0 ? ":" + std::to_string(line) : "") + ": " +
+                      problem);
   }
   *params = std::move(result);
 }

@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "libsim/params_range.h"
 #include "libsim/params_table.h"
 
 namespace stormer::sim {
@@ -24,7 +25,7 @@ struct Params {
 #define STORMER_PARAM_FIELD_Int(name, def) int name = def;
 #define STORMER_PARAM_FIELD_Bool(name, def) bool name = def;
 #define STORMER_PARAM_FIELD_String(name, def) std::string name = def;
-#define STORMER_PARAM_FIELD(kind, name, def, unit, doc) STORMER_PARAM_FIELD_##kind(name, def)
+#define STORMER_PARAM_FIELD(kind, name, def, unit, doc, range) STORMER_PARAM_FIELD_##kind(name, def)
   STORMER_SERVER_PARAMS(STORMER_PARAM_FIELD)
   STORMER_PLAYER_PARAMS(STORMER_PARAM_FIELD)
 #undef STORMER_PARAM_FIELD
@@ -69,6 +70,7 @@ struct ParamInfo {
   bool is_player_param;  // player.conf (`player::`) rather than server.conf (`server::`)
   std::string_view unit;
   std::string_view doc;
+  ParamRange range;  // valid values (kAnyValue for booleans, strings and unrestricted rows)
 };
 
 /// Every parameter, server parameters first, each group in alphabetical order.
@@ -81,7 +83,9 @@ class ParamsError : public std::runtime_error {
 };
 
 /// Sets one parameter from its conf-file text ("0.94", "true", "\"name\"").
-/// Returns false (params unchanged) with *error set for an unknown name or a bad value.
+/// Returns false (params unchanged) with *error set for an unknown name, a bad value or a value
+/// outside the parameter's valid range ("name = value is outside its valid range [lo, hi]
+/// (unit)"). Pair constraints (STORMER_PARAM_ORDER) are checked by ValidateParams.
 bool SetParam(Params* params, std::string_view name, std::string_view value, std::string* error);
 
 /// The value of one parameter as conf-file text (reals with 17 significant digits, so they
@@ -90,9 +94,19 @@ std::string GetParam(const Params& params, std::string_view name);
 
 /// Applies rcssserver conf-file text to *params. Accepted lines: blank, comments (`#` or
 /// `//` to end of line), and `[server::|player::]name = value` or `name : value`. Throws
-/// ParamsError "FILE:LINE: message" on a syntax error, an unknown name or a bad value; on error
-/// *params is left unchanged.
+/// ParamsError "FILE:LINE: message" on a syntax error, an unknown name, a bad value or a value
+/// outside its valid range; after the last line the result must pass ValidateParams (a pair
+/// out of order names the line of the later of its two settings). On error *params is left
+/// unchanged.
 void ApplyConf(std::string_view text, std::string_view filename, Params* params);
+
+/// The range as text: "[0, 1]", "(0, inf)", "[-1, inf)", "any finite value".
+std::string FormatRange(const ParamRange& range);
+
+/// Throws ParamsError (one line, no file) unless every parameter is finite and inside its valid
+/// range (params_table.h) and every STORMER_PARAM_ORDER pair is in order: "name = value is
+/// outside its valid range [lo, hi] (unit)" or "lower = a is greater than upper = b".
+void ValidateParams(const Params& params);
 
 /// Reads a server.conf / player.conf file onto *params (see ApplyConf). A missing or
 /// unreadable file throws ParamsError naming it.

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -160,8 +161,7 @@ std::string ParentDir(const std::string& path) {
 
 std::string RcgServerParamLine(const Params& params) {
   std::vector<ParamEntry> entries;
-#define STORMER_RCG_ENTRY(kind, name, def, unit, doc) \
-  entries.push_back({#name, FormatValue(params.name)});
+#define STORMER_RCG_ENTRY(kind, name, ...) entries.push_back({#name, FormatValue(params.name)});
   STORMER_SERVER_PARAMS(STORMER_RCG_ENTRY)
 #undef STORMER_RCG_ENTRY
   return ParamLine("server_param", std::move(entries));
@@ -169,8 +169,7 @@ std::string RcgServerParamLine(const Params& params) {
 
 std::string RcgPlayerParamLine(const Params& params) {
   std::vector<ParamEntry> entries;
-#define STORMER_RCG_ENTRY(kind, name, def, unit, doc) \
-  entries.push_back({#name, FormatValue(params.name)});
+#define STORMER_RCG_ENTRY(kind, name, ...) entries.push_back({#name, FormatValue(params.name)});
   STORMER_PLAYER_PARAMS(STORMER_RCG_ENTRY)
 #undef STORMER_RCG_ENTRY
   return ParamLine("player_param", std::move(entries));
@@ -236,6 +235,22 @@ std::string RcgShowLine(const Params& params, const WorldState& state, int versi
                                   std::to_string(p.unum) + ")");
     }
     slot_player[slot] = i;
+  }
+  // No NaN or infinity ever reaches a log (viewers and ParseRcg would choke on it).
+  auto require_finite = [&](std::initializer_list<double> values, const std::string& what) {
+    for (double v : values) {
+      if (!std::isfinite(v)) {
+        throw std::invalid_argument("rcg: non-finite " + what + " at time " +
+                                    std::to_string(state.time));
+      }
+    }
+  };
+  require_finite({state.ball.pos.x, state.ball.pos.y, state.ball.vel.x, state.ball.vel.y}, "ball");
+  for (int i = 0; i < state.num_players; ++i) {
+    const Player& p = state.players[i];
+    require_finite({p.pos.x, p.pos.y, p.vel.x, p.vel.y, p.body, p.neck, p.stamina, p.effort,
+                    p.recovery, p.capacity},
+                   "state of player " + std::to_string(i));
   }
 
   const double view_width = Quantize(params.visible_angle, kDirPrec);
@@ -325,6 +340,11 @@ RcgWriter::RcgWriter(const std::string& path, const Params& params, const RcgSet
   if (settings_.version != 5 && settings_.version != 6) {
     throw std::invalid_argument("rcg: version must be 5 or 6, not " +
                                 std::to_string(settings_.version));
+  }
+  try {
+    ValidateParams(params_);  // every value finite and physically possible
+  } catch (const ParamsError& e) {
+    throw std::invalid_argument(std::string("rcg: ") + e.what());
   }
   CheckTeamName(settings_.team_l, "team_l");
   CheckTeamName(settings_.team_r, "team_r");

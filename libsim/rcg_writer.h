@@ -71,8 +71,8 @@ std::string RcgPlayerTypeLine(int id, const PlayerType& type);
 /// recovery capacity)` unrounded and the command counts (12 in v6, 11 in v5). Empty slots are
 /// written as the server writes unconnected players: type 0, state 0, at (-3U, -37) left or
 /// (+3U, -37) right, zero motion and angles, `(s stamina_max 1 1 stamina_capacity)`, zero
-/// counts. Throws std::invalid_argument for a unum outside 1..11, two live players in one slot
-/// or a version other than 5 or 6.
+/// counts. Throws std::invalid_argument for a unum outside 1..11, two live players in one slot,
+/// a non-finite position, velocity, angle or stamina value, or a version other than 5 or 6.
 std::string RcgShowLine(const Params& params, const WorldState& state, int version);
 
 /// Writes one .rcg file atomically (see the file comment). Move-only.
@@ -84,7 +84,8 @@ class RcgWriter {
  public:
   /// Creates the temporary file next to `path` (nothing is written at `path` until Close).
   /// Copies params; the server_param line carries game_log_version = settings.version.
-  /// Throws std::invalid_argument for a bad version, team name or start_date, and
+  /// Throws std::invalid_argument for a bad version, team name or start_date or Params that
+  /// fail ValidateParams, and
   /// std::runtime_error (naming the path) if the temporary file cannot be created.
   RcgWriter(const std::string& path, const Params& params, const RcgSettings& settings = {});
   /// Without a successful Close(): closes and removes the temporary file; never throws.

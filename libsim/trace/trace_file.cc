@@ -395,6 +395,11 @@ Params ParamsFor(const TraceEpisode& episode) {
       throw TraceError(prefix + "bad value " + text + " (" + error + ")");
     }
   }
+  try {
+    ValidateParams(params);  // the pairs that bound one range (min <= max)
+  } catch (const ParamsError& e) {
+    throw TraceError(episode.Where() + ": episode '" + episode.name + "': params: " + e.what());
+  }
   return params;
 }
 

@@ -129,7 +129,8 @@ TraceEpisode ParseEpisode(const std::string& json_text, const std::string& file,
 std::vector<TraceEpisode> ReadTraceFile(const std::string& path);
 
 /// The episode's parameters: v19 defaults, then every "params" entry applied with SetParam
-/// (booleans may be given as 0/1). An unknown name or a bad value throws TraceError
+/// (booleans may be given as 0/1). An unknown name, a bad value or Params that fail
+/// ValidateParams (a value outside its valid range, a min above its max) throw TraceError
 /// "FILE:LINE: ...".
 Params ParamsFor(const TraceEpisode& episode);
 

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <string>
 
@@ -39,8 +40,13 @@ std::string OtherValue(const Params& params, const ParamInfo& info, int salt) {
   switch (info.kind) {
     case ParamKind::kReal: {
       const double v = std::strtod(current.c_str(), nullptr);
+      double other = v * 1.1 + 0.123456789 + salt * 1e-3;
+      if (!info.range.Contains(other)) {
+        // A bounded range: a tenth of the way to its middle (keeps min <= max pairs in order).
+        other = v + 0.1 * (0.5 * (info.range.lo + info.range.hi) - v) + salt * 1e-6;
+      }
       char buf[40];
-      std::snprintf(buf, sizeof(buf), "%.17g", v * 1.1 + 0.123456789 + salt * 1e-3);
+      std::snprintf(buf, sizeof(buf), "%.17g", other);
       return buf;
     }
     case ParamKind::kInt:
@@ -202,9 +208,9 @@ TEST(SetParamTest, RealAcceptsStrtodNumbers) {
       {"0.5", 0.5},  {"-2.5E+2", -250.0}, {"1e-3", 1e-3},   {"+3", 3.0},  {"7", 7.0},
       {".25", 0.25}, {"5.", 5.0},         {"0x1p-2", 0.25}, {"-0", -0.0}, {"1e-310", 1e-310},
   };
-  for (const auto& [text, value] : cases) {
-    ASSERT_TRUE(SetParam(&p, "ball_decay", text, &error)) << text << ": " << error;
-    EXPECT_EQ(p.ball_decay, value) << text;
+  for (const auto& [text, value] : cases) {  // wind_dir: any finite value is valid
+    ASSERT_TRUE(SetParam(&p, "wind_dir", text, &error)) << text << ": " << error;
+    EXPECT_EQ(p.wind_dir, value) << text;
   }
 }
 
@@ -473,6 +479,161 @@ TEST(ApplyConfErrorTest, ParamsUnchangedOnError) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Valid ranges (the table's last column) and the ordered pairs.
+
+bool IsUnusedByPhysics(const ParamInfo& info) {
+  return info.doc.find("not used by the physics") != std::string_view::npos;
+}
+
+const ParamInfo& Info(std::string_view name) {
+  for (const ParamInfo& info : ParamTable()) {
+    if (info.name == name) return info;
+  }
+  ADD_FAILURE() << "no parameter " << name;
+  return ParamTable().front();
+}
+
+TEST(ParamRangeTest, FormatAndContains) {
+  EXPECT_EQ(FormatRange(kAnyValue), "any finite value");
+  EXPECT_EQ(FormatRange(kPositive), "(0, inf)");
+  EXPECT_EQ(FormatRange(AtLeast(-1)), "[-1, inf)");
+  EXPECT_EQ(FormatRange(Closed(-180, 180)), "[-180, 180]");
+  EXPECT_EQ(FormatRange(OpenClosed(0, 1)), "(0, 1]");
+  EXPECT_FALSE(kPositive.Contains(0.0));
+  EXPECT_TRUE(kPositive.Contains(5e-324));
+  EXPECT_TRUE(OpenClosed(0, 1).Contains(1.0));
+  EXPECT_FALSE(OpenClosed(0, 1).Contains(0.0));
+  EXPECT_TRUE(Closed(0, 1).Contains(0.0));
+  EXPECT_FALSE(Closed(0, 1).Contains(1.0000000000000002));
+  for (const ParamRange& r : {kAnyValue, kPositive, AtLeast(0), Closed(0, 1)}) {
+    EXPECT_FALSE(r.Contains(std::nan(""))) << FormatRange(r);
+  }
+}
+
+TEST(ParamRangeTest, OnlyPhysicsNumbersAreRestricted) {
+  int restricted = 0;
+  for (const ParamInfo& info : ParamTable()) {
+    const bool numeric = info.kind == ParamKind::kReal || info.kind == ParamKind::kInt;
+    if (!numeric || IsUnusedByPhysics(info)) {
+      EXPECT_EQ(info.range, kAnyValue) << info.name;
+    } else if (!(info.range == kAnyValue)) {
+      ++restricted;
+    }
+  }
+  EXPECT_EQ(restricted, 76);  // the rows of the rules in params_table.h
+  // The rules of params_table.h on representative rows.
+  EXPECT_EQ(Info("ball_speed_max").range, kPositive);
+  EXPECT_EQ(Info("ball_decay").range, OpenClosed(0, 1));  // a divisor in the kick noise
+  EXPECT_EQ(Info("player_decay").range, Closed(0, 1));
+  EXPECT_EQ(Info("player_size").range, kPositive);
+  EXPECT_EQ(Info("kick_rand").range, AtLeast(0));
+  EXPECT_EQ(Info("maxmoment").range, Closed(-180, 180));
+  EXPECT_EQ(Info("half_time").range, AtLeast(-1));
+  EXPECT_EQ(Info("stamina_capacity").range, kAnyValue);  // negative = unlimited
+  EXPECT_EQ(Info("maxpower").range, kAnyValue);          // bounded by minpower <= maxpower only
+}
+
+TEST(ParamRangeTest, DefaultsPresetsAndTraceParamsAreValid) {
+  EXPECT_NO_THROW(ValidateParams(Params{}));
+  for (const std::string& name : PresetNames()) {
+    EXPECT_NO_THROW(ValidateParams(LoadPreset(name))) << name;
+  }
+  EXPECT_NO_THROW(ValidateParams(Perturbed()));
+}
+
+TEST(ParamRangeTest, ImpossibleValuesInAConfNameFileLineAndRange) {
+  EXPECT_EQ(ConfError("# header\nserver::ball_speed_max = 0\n"),
+            "conf/bad.conf:2: ball_speed_max = 0 is outside its valid range (0, inf) (m/cycle)");
+  EXPECT_EQ(ConfError("ball_decay : -0.1"),
+            "conf/bad.conf:1: ball_decay = -0.1 is outside its valid range (0, 1] (1/cycle)");
+  EXPECT_EQ(ConfError("kick_rand = 0\nplayer_decay = 1.5"),
+            "conf/bad.conf:2: player_decay = 1.5 is outside its valid range [0, 1] (1/cycle)");
+  EXPECT_EQ(ConfError("tackle_cycles = -3"),
+            "conf/bad.conf:1: tackle_cycles = -3 is outside its valid range [0, inf) (cycles)");
+  EXPECT_EQ(ConfError("maxneckang = 200"),
+            "conf/bad.conf:1: maxneckang = 200 is outside its valid range [-180, 180] (deg)");
+  EXPECT_EQ(ConfError("catch_probability = 1.01"),
+            "conf/bad.conf:1: catch_probability = 1.01 is outside its valid range [0, 1] (1)");
+  // The edges themselves are valid.
+  EXPECT_EQ(ConfError("ball_decay = 1\nplayer_decay = 0\nkick_rand = 0\nmaxmoment = 180"), "");
+  // Unrestricted rows take any finite value.
+  EXPECT_EQ(ConfError("stamina_capacity = -1\nwind_dir = -720\nport = -5\nmaxpower = 1e300"), "");
+}
+
+TEST(ParamRangeTest, PairsOutOfOrderNameTheLaterLine) {
+  EXPECT_EQ(ConfError("minpower = 50\n# c\nmaxpower = 10\n"),
+            "conf/bad.conf:3: minpower = 50 is greater than maxpower = 10 (they bound one range)");
+  EXPECT_EQ(ConfError("maxpower = 10\nkick_rand = 0\nminpower = 50\n"),
+            "conf/bad.conf:3: minpower = 50 is greater than maxpower = 10 (they bound one range)");
+  // Against a default: the line of the one that was set.
+  EXPECT_EQ(ConfError("kick_rand = 0\nmax_dash_angle = -190\n"),
+            "conf/bad.conf:2: max_dash_angle = -190 is outside its valid range [-180, 180] (deg)");
+  EXPECT_EQ(ConfError("kick_rand = 0\nmin_dash_power = 150\n"),
+            "conf/bad.conf:2: min_dash_power = 150 is greater than max_dash_power = 100 "
+            "(they bound one range)");
+  EXPECT_EQ(ConfError("effort_init = 0.5"),
+            "conf/bad.conf:1: effort_min = 0.59999999999999998 is greater than effort_init = 0.5 "
+            "(they bound one range)");
+  // Only the final values count: a pair may pass through disorder while the file is read.
+  const Params p = FromConf("minpower = 150\nmaxpower = 200\n");
+  EXPECT_EQ(p.minpower, 150.0);
+  EXPECT_EQ(FromConf("min_dash_angle = 0\nmax_dash_angle = 0").max_dash_angle, 0.0);  // min = max
+}
+
+TEST(ParamRangeTest, RangeErrorsLeaveParamsUnchanged) {
+  Params p;
+  const Params before = p;
+  EXPECT_THROW(ApplyConf("kick_rand = 0\nball_speed_max = 0\n", "bad.conf", &p), ParamsError);
+  EXPECT_EQ(p, before);
+  EXPECT_THROW(ApplyConf("kick_rand = 0\nminmoment = 90\nmaxmoment = 0\n", "bad.conf", &p),
+               ParamsError);
+  EXPECT_EQ(p, before);
+  std::string error;
+  EXPECT_FALSE(SetParam(&p, "ball_speed_max", "-3", &error));
+  EXPECT_EQ(error, "ball_speed_max = -3 is outside its valid range (0, inf) (m/cycle)");
+  EXPECT_FALSE(SetParam(&p, "simulator_step", "0", &error));
+  EXPECT_EQ(p, before);
+}
+
+TEST(ParamRangeTest, ValidateParamsRefusesWhatCodeSets) {
+  auto problem = [](const Params& p) -> std::string {
+    try {
+      ValidateParams(p);
+    } catch (const ParamsError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  Params p;
+  p.ball_speed_max = 0.0;
+  EXPECT_EQ(problem(p), "ball_speed_max = 0 is outside its valid range (0, inf) (m/cycle)");
+  p = Params{};
+  p.ball_decay = std::nan("");
+  EXPECT_EQ(problem(p), "ball_decay = nan is outside its valid range (0, 1] (1/cycle)");
+  p = Params{};
+  p.stamina_capacity = std::numeric_limits<double>::infinity();  // unrestricted, but finite
+  EXPECT_EQ(problem(p),
+            "stamina_capacity = inf is outside its valid range any finite value "
+            "(stamina)");
+  p = Params{};
+  p.minneckmoment = 10.0;
+  p.maxneckmoment = 5.0;
+  EXPECT_EQ(problem(p),
+            "minneckmoment = 10 is greater than maxneckmoment = 5 (they bound one "
+            "range)");
+  // ApplyConf on top of invalid Params names only the file when no line of it is to blame.
+  p = Params{};
+  p.player_size = -1.0;
+  try {
+    ApplyConf("kick_rand = 0\n", "ok.conf", &p);
+    ADD_FAILURE() << "no error";
+  } catch (const ParamsError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "ok.conf: player_size = -1 is outside its valid range (0, inf) (m)");
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
 // Real server values (shared/traces/server_params.json, rcssserver 19.0.0).
 
 // Run A's command line (noise off, coach mode, no referee), one option per line.
@@ -681,7 +842,7 @@ TEST(ParamsToConfTest, RoundTripsExactly) {
   p.ball_size = 1.0 / 3.0;
   p.wind_dir = 5e-324;
   p.stamina_max = 1.7976931348623157e308;
-  p.wind_force = -123456.78901234567;
+  p.stamina_capacity = -123456.78901234567;
   Params q;
   ApplyConf(ParamsToConf(p), "listing.conf", &q);
   EXPECT_EQ(q, p);

@@ -13,6 +13,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -118,7 +119,7 @@ TEST(RcgParamLineTest, ServerParamsAreCompleteSortedAndPrintedAsTheServerDoes) {
   }
   const std::vector<std::string> names = GroupNames(line);
   int rows = 0;
-#define STORMER_COUNT(kind, name, def, unit, doc) ++rows;
+#define STORMER_COUNT(kind, name, ...) ++rows;
   STORMER_SERVER_PARAMS(STORMER_COUNT)
   EXPECT_EQ(static_cast<int>(names.size()), rows);
   EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
@@ -236,6 +237,25 @@ TEST(RcgShowLineTest, RejectsMalformedStates) {
   s.players[1].side = Side::kRight;
   EXPECT_NO_THROW(RcgShowLine(params, s, 6));
   EXPECT_THROW(RcgShowLine(params, s, 4), std::invalid_argument);
+}
+
+TEST(RcgShowLineTest, RejectsNonFiniteValues) {
+  const Params params;
+  WorldState s;
+  s.AddPlayer(params, Side::kLeft, 1, {});
+  EXPECT_NO_THROW(RcgShowLine(params, s, 6));
+  s.ball.vel.x = std::nan("");
+  EXPECT_THROW(RcgShowLine(params, s, 6), std::invalid_argument);
+  s.ball.vel.x = 0.0;
+  s.players[0].stamina = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(RcgShowLine(params, s, 6), std::invalid_argument);
+}
+
+TEST(RcgWriterParamsTest, RefusesImpossibleParams) {
+  Params params;
+  params.ball_speed_max = 0.0;
+  EXPECT_THROW(RcgWriter(::testing::TempDir() + "/never_written.rcg", params),
+               std::invalid_argument);
 }
 
 // A small hand-made episode: 2 left players (1 a goalie), 2 right players (one of type 3),

@@ -265,6 +265,20 @@ TEST(TraceFileTest, UnknownParameterIsAnError) {
             0u);
 }
 
+TEST(TraceFileTest, ParametersOutsideTheirValidRangeAreErrors) {
+  nlohmann::json j = Small();
+  j["params"]["ball_speed_max"] = 0;
+  EXPECT_EQ(ReadError("range.jsonl", Line(j)),
+            "range.jsonl:1: episode 'tiny': params.ball_speed_max: bad value 0 (ball_speed_max = "
+            "0 is outside its valid range (0, inf) (m/cycle))");
+  j = Small();
+  j["params"]["minpower"] = 50;
+  j["params"]["maxpower"] = 10;
+  EXPECT_EQ(ReadError("pair.jsonl", Line(j)),
+            "pair.jsonl:1: episode 'tiny': params: minpower = 50 is greater than maxpower = 10 "
+            "(they bound one range)");
+}
+
 TEST(TraceFileTest, UnknownPlayerTypeFieldIsAnError) {
   nlohmann::json j = Small();
   j["player_type_0"]["player_sise"] = 0.3;
