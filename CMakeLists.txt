@@ -11,6 +11,7 @@ endif()
 
 option(STORMER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STORMER_BUILD_TESTS "Build the GoogleTest suite and the Catch2 micro-benchmarks" ON)
+option(STORMER_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; see scripts/fuzz.sh)" OFF)
 
 # Determinism: no floating-point contraction (FMA) and never fast-math, so that the same seed
 # gives bit-identical results whatever the compiler chooses to fuse. -fno-math-errno only lets
@@ -18,6 +19,15 @@ option(STORMER_BUILD_TESTS "Build the GoogleTest suite and the Catch2 micro-benc
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math -fno-math-errno)
 if(STORMER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(STORMER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "STORMER_FUZZ=ON needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage instrumentation and ASan + UBSan for everything; the fuzz executables add libFuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -37,6 +47,9 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/skills/CMakeLists.txt)
   add_subdirectory(skills)
 endif()
 add_subdirectory(apps)
+if(STORMER_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(STORMER_BUILD_TESTS)
   find_package(GTest REQUIRED)

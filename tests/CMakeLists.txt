@@ -41,6 +41,19 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps)
   endif()
 endif()
 
+# The fuzz targets' seed corpus and regressions (tests/fuzz/), replayed through the very same
+# target sources that scripts/fuzz.sh builds with libFuzzer.
+file(GLOB fuzz_target_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*_fuzz.cc)
+if(TARGET stormer_rl AND fuzz_target_srcs)
+  add_executable(fuzz_replay_tests ${fuzz_target_srcs} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay_test.cc)
+  target_link_libraries(fuzz_replay_tests PRIVATE stormer_trace stormer_rl GTest::gtest
+                                                  GTest::gtest_main)
+  target_compile_definitions(fuzz_replay_tests PRIVATE STORMER_SOURCE_DIR="${STORMER_ROOT}")
+  set_target_properties(fuzz_replay_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                                     ${PROJECT_BINARY_DIR}/tests)
+  gtest_discover_tests(fuzz_replay_tests DISCOVERY_TIMEOUT 120)
+endif()
+
 # Catch2 micro-benchmarks (not tests: run by hand, never with time limits in ctest).
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cc)
 if(bench_srcs)
