@@ -9,7 +9,8 @@
 // parses back to the identical command (bit for bit, -0 included). Two commands have no text
 // form: None without a turn_neck formats as "" (a client that does nothing sends nothing, and ""
 // does not parse), and a dash with no active leg formats as "(dash)", which does not parse
-// either. Not a hot path: ParseCommand allocates.
+// either. Not a hot path: ParseCommand allocates. Error messages are one line: input text
+// they quote shows control characters as \xHH.
 #include "libsim/command.h"
 
 #include <cmath>
@@ -32,6 +33,24 @@ bool IsSpace(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v';
 }
 
+// Input text as it may appear inside a one-line error message: control characters (a line
+// break among them) as \xHH.
+std::string Printable(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[u >> 4];
+      out += kHex[u & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 // Reads the S-expressions of `text` into *out; false with *error on unbalanced parentheses or
 // an atom outside any list.
 class Reader {
@@ -43,7 +62,7 @@ class Reader {
       SkipSpace();
       if (pos_ == text_.size()) return true;
       if (text_[pos_] != '(') {
-        *error = "expected '(' at '" + std::string(Rest()) + "'";
+        *error = "expected '(' at '" + Printable(Rest()) + "'";
         return false;
       }
       Sexp s;
@@ -112,7 +131,7 @@ bool ParseNumber(const Sexp& s, double* value, std::string* error) {
   char* end = nullptr;
   const double v = std::strtod(token.c_str(), &end);
   if (end != token.c_str() + token.size() || !std::isfinite(v)) {
-    *error = "bad number '" + token + "'";
+    *error = "bad number '" + Printable(token) + "'";
     return false;
   }
   *value = v;
@@ -245,7 +264,7 @@ bool ParseOne(const Sexp& list, Command* body, bool* has_body, bool* has_neck, d
     if (!ParseArgs(list, 2, v, error)) return false;
     c = Command::Move(v[0], v[1]);
   } else {
-    *error = "unknown command '" + std::string(name) + "'";
+    *error = "unknown command '" + Printable(name) + "'";
     return false;
   }
   return true;
