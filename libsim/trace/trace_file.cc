@@ -276,6 +276,28 @@ const ParamInfo* FindParam(std::string_view name) {
 
 }  // namespace
 
+namespace {
+
+std::string OneLine(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[u >> 4];
+      out += kHex[u & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TraceError::TraceError(const std::string& what) : std::runtime_error(OneLine(what)) {}
+
 TraceEpisode ParseEpisode(const std::string& json_text, const std::string& file, int line) {
   Reader r(file, line);
   json doc;

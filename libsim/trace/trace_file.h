@@ -31,7 +31,9 @@ namespace stormer::sim::trace {
 /// "FILE: message" when no line applies, e.g. the file cannot be opened).
 class TraceError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  /// Control characters in `what` (a line break in a string of the file) become \xHH, so that
+  /// the message stays one line.
+  explicit TraceError(const std::string& what);
 };
 
 /// The ball as recorded.
