@@ -31,7 +31,9 @@ namespace stormer::sim::trace {
 /// "FILE: message" when no line applies, e.g. the file cannot be opened).
 class TraceError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  /// Control characters in `what` (a line break in a string of the file) become \xHH, so that
+  /// the message stays one line.
+  explicit TraceError(const std::string& what);
 };
 
 /// The ball as recorded.
@@ -129,7 +131,8 @@ TraceEpisode ParseEpisode(const std::string& json_text, const std::string& file,
 std::vector<TraceEpisode> ReadTraceFile(const std::string& path);
 
 /// The episode's parameters: v19 defaults, then every "params" entry applied with SetParam
-/// (booleans may be given as 0/1). An unknown name or a bad value throws TraceError
+/// (booleans may be given as 0/1). An unknown name, a bad value or Params that fail
+/// ValidateParams (a value outside its valid range, a min above its max) throw TraceError
 /// "FILE:LINE: ...".
 Params ParamsFor(const TraceEpisode& episode);
 
