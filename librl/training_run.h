@@ -166,6 +166,17 @@ TrainingRunResult RunTraining(
       }
     }
     trainer->RestoreCheckpoint(ckpt);
+    if (spec.keep_best && !MetadataValue(ckpt.metadata, "best_nets").empty()) {
+      try {
+        best_cycle = ParseSettingNumber<int>(MetadataValue(ckpt.metadata, "best_cycle"), 1,
+                                             static_cast<int>(TrainerCycles(*trainer)));
+        best_rate = ParseSettingNumber<double>(MetadataValue(ckpt.metadata, "best_rate"), 0.0, 1.0);
+      } catch (const SettingError& e) {
+        throw TrainingRunError(file + ": bad best-cycle record: " + e.what());
+      }
+      best_nets =
+          DecodeNetFile(MetadataValue(ckpt.metadata, "best_nets"), file + " (best nets)").nets;
+    }
     curve =
         ParseCurveCsv(MetadataValue(ckpt.metadata, "curve"), spec.extra_columns, file + " (curve)");
     if (static_cast<int64_t>(curve.size()) != TrainerCycles(*trainer)) {

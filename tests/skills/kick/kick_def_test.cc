@@ -156,17 +156,22 @@ TEST_F(KickDefTest, KeepBestWritesTheBestCycleAndResumesBitForBit) {
   SkillTrainSettings plain = Tiny("plain", best);
   plain.variant = "2.5";
   ExpectSameNets(file.nets, TrainSkill(KickSkillDef(), plain).nets);
-  // Interrupted after cycle 1 and resumed: the same file.
+  // Interrupted after every cycle and resumed each time: the same file (the best cycle, wherever
+  // it falls, is carried through the checkpoints).
   std::atomic<bool> stop{false};
   rl::TrainingCallbacks callbacks;
   callbacks.stop = &stop;
   callbacks.progress = [&stop](const rl::CurvePoint&) { stop = true; };
   SkillTrainSettings again = s;
   again.out = (dir_ / "again.net").string();
-  EXPECT_TRUE(TrainSkill(KickSkillDef(), again, callbacks).run.stopped);
+  SkillTrainResult step = TrainSkill(KickSkillDef(), again, callbacks);
   again.resume = true;
-  const SkillTrainResult resumed = TrainSkill(KickSkillDef(), again);
-  EXPECT_EQ(resumed.run.selected_cycle, best);
+  while (step.run.stopped) {
+    stop = false;
+    step = TrainSkill(KickSkillDef(), again, callbacks);
+  }
+  EXPECT_EQ(step.run.cycles_done, 4);
+  EXPECT_EQ(step.run.selected_cycle, best);
   ExpectSameNets(rl::LoadNetFile(again.out).nets, file.nets);
 }
 
