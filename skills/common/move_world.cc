@@ -20,4 +20,10 @@ sim::WorldState& MoveScratchWorld(const sim::Player& player, const sim::Player* 
   return w;
 }
 
+sim::Player StartPlayer(const sim::Params& params, sim::Side side, double body_rad) {
+  sim::WorldState w;
+  w.AddPlayer(params, side, 1, {0.0, 0.0}, body_rad);
+  return w.players[0];
+}
+
 }  // namespace stormer::skills

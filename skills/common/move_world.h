@@ -21,6 +21,10 @@ namespace stormer::skills {
 sim::WorldState& MoveScratchWorld(const sim::Player& player, const sim::Player* second,
                                   const sim::Ball& ball, int t, bool noise, uint64_t noise_seed);
 
+/// A player for a move's start state: unum 1 of `side`, at rest at the origin with body angle
+/// body_rad, the default player type and start-of-half stamina (WorldState::AddPlayer's player).
+sim::Player StartPlayer(const sim::Params& params, sim::Side side, double body_rad);
+
 /// One cycle of that world: sim::Step with every noise source on iff `noise`, no referee.
 inline sim::StepEvents StepMoveWorld(const sim::Params& params, sim::WorldState* world,
                                      std::span<const sim::Command> commands, bool noise) {

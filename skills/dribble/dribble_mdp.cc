@@ -30,12 +30,10 @@ double DribbleMdp::KickableRadius(const sim::Player& p) const {
 
 DribbleState DribbleMdp::Reset(uint64_t seed) const {
   rl::Rng rng(seed, kResetStream);
-  sim::WorldState w = sim::MakeWorld(params_, seed);
   const double body_max = sim::Deg2Rad(settings_.start_body_max_deg);
   const double body = rng.Uniform(-body_max, body_max);
-  w.AddPlayer(params_, sim::Side::kLeft, 1, {0.0, 0.0}, body);
   DribbleState s;
-  s.player = w.players[0];
+  s.player = StartPlayer(params_, sim::Side::kLeft, body);
   s.player.vel = sim::Vec2::Polar(rng.Uniform(0.0, settings_.start_speed_max), body);
   s.target = {settings_.target_distance, 0.0};
   if (settings_.start_target_min < settings_.target_distance) {

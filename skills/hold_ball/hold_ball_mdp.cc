@@ -33,12 +33,9 @@ bool HoldBallMdp::Lost(sim::Vec2 ball, const sim::Player& player,
 
 HoldBallState HoldBallMdp::Reset(uint64_t seed) const {
   rl::Rng rng(seed, kResetStream);
-  sim::WorldState w = sim::MakeWorld(params_, seed);
-  w.AddPlayer(params_, sim::Side::kLeft, 1, {0.0, 0.0}, rng.Uniform(-sim::kPi, sim::kPi));
-  w.AddPlayer(params_, sim::Side::kRight, 1, {0.0, 0.0}, rng.Uniform(-sim::kPi, sim::kPi));
   HoldBallState s;
-  s.player = w.players[0];
-  s.opponent = w.players[1];
+  s.player = StartPlayer(params_, sim::Side::kLeft, rng.Uniform(-sim::kPi, sim::kPi));
+  s.opponent = StartPlayer(params_, sim::Side::kRight, rng.Uniform(-sim::kPi, sim::kPi));
   const sim::PlayerType& type = s.player.type;
   const double touch = type.player_size + params_.ball_size;
   for (;;) {

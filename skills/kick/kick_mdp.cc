@@ -57,11 +57,9 @@ KickMdp::KickMdp(const sim::Params& params, const KickMdpSettings& settings)
 
 KickState KickMdp::Reset(uint64_t seed) const {
   rl::Rng rng(seed, kResetStream);
-  sim::WorldState w = sim::MakeWorld(params_, seed);
   const double body = rng.Uniform(-sim::kPi, sim::kPi);
-  w.AddPlayer(params_, sim::Side::kLeft, 1, {0.0, 0.0}, body);
   KickState s;
-  s.player = w.players[0];
+  s.player = StartPlayer(params_, sim::Side::kLeft, body);
   const sim::PlayerType& type = s.player.type;
   const double touch = type.player_size + params_.ball_size;
   const double rel = rng.Uniform(settings_.body_rel_dist, settings_.lost_rel_dist);

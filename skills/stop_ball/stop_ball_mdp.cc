@@ -36,11 +36,9 @@ double StopBallMdp::KickableRadius(const State& s) const {
 
 StopBallState StopBallMdp::Reset(uint64_t seed) const {
   rl::Rng rng(seed, kResetStream);
-  sim::WorldState w = sim::MakeWorld(params_, seed);
   const double body = rng.Uniform(-sim::kPi, sim::kPi);
-  w.AddPlayer(params_, sim::Side::kLeft, 1, {0.0, 0.0}, body);
   StopBallState s;
-  s.player = w.players[0];
+  s.player = StartPlayer(params_, sim::Side::kLeft, body);
   const sim::PlayerType& type = s.player.type;
   const double touch = type.player_size + params_.ball_size;
   const double rel = rng.Uniform(settings_.start_rel_dist_min, settings_.start_rel_dist_max);
