@@ -16,7 +16,7 @@ sim::WorldState& MoveScratchWorld(const sim::Player& player, const sim::Player* 
   w.referee = sim::RefereeState{};
   w.wind = {};
   w.wind_rand = 0.0;
-  if (noise) w.rng.Seed(noise_seed);
+  w.rng.Seed(noise ? noise_seed : kModelRngSeed);
   return w;
 }
 

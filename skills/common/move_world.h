@@ -15,9 +15,14 @@
 
 namespace stormer::skills {
 
+/// The RNG seed of every noise-free model step.
+inline constexpr uint64_t kModelRngSeed = 0x30DE1;
+
 /// The calling thread's scratch world, reset to `player` (index 0), `second` (index 1, if not
-/// null) and `ball`, play_on at time t, no wind, fresh referee memory; with `noise` its RNG is
-/// seeded with noise_seed.
+/// null) and `ball`, play_on at time t, no wind, fresh referee memory; its RNG seeded with
+/// noise_seed when `noise`, else with the fixed kModelRngSeed: the noise-free model still draws
+/// where the server does regardless of noise (separating objects whose centres coincide, e.g. a
+/// player dashing exactly onto the ball), and must be a function of the state alone.
 sim::WorldState& MoveScratchWorld(const sim::Player& player, const sim::Player* second,
                                   const sim::Ball& ball, int t, bool noise, uint64_t noise_seed);
 
