@@ -213,6 +213,7 @@ void TouchReferee(const Params& p, WorldState* s, StepEvents* ev) {
   const int toucher = s->referee.last_toucher;
   if (std::fabs(now.x) > line_x) {
     // Over the goal line outside the goal: corner kick or goal kick.
+    ev->ball_out = true;
     const Side owner = now.x < 0.0 ? Side::kLeft : Side::kRight;
     const double sy = now.y < 0.0 ? -1.0 : 1.0;
     const double sx = now.x < 0.0 ? -1.0 : 1.0;
@@ -227,6 +228,7 @@ void TouchReferee(const Params& p, WorldState* s, StepEvents* ev) {
     return;
   }
   if (std::fabs(now.y) > line_y) {
+    ev->ball_out = true;
     const Vec2 spot{std::fmax(-kPitchHalfLength, std::fmin(kPitchHalfLength, now.x)),
                     now.y < 0.0 ? -kPitchHalfWidth : kPitchHalfWidth};
     if (toucher < 0) {

@@ -34,6 +34,9 @@ struct StepEvents {
   bool post_collision = false;    // the ball hit a goal post
   bool goal_l = false;            // the left team scored this cycle
   bool goal_r = false;            // the right team scored this cycle
+  bool ball_out = false;  // the ball left the pitch over a touch line or a goal line outside the
+                          // goal (the referee's restart follows; a drop ball when nobody
+                          // touched it, which leaves the mode play_on)
   bool mode_changed = false;
 };
 
