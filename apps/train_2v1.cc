@@ -1,0 +1,8 @@
+// train-2v1: learns the 2v1 attack (apps/train_attack_main.h).
+//
+//   train-2v1 [--learner iql|optimistic|nfq] [--seed N] [--episodes N] [--threads N] [--resume]
+#include "apps/train_attack_main.h"
+
+int main(int argc, char** argv) {
+  return stormer::apps::TrainAttackMain(argc, argv, "train-2v1", "2v1");
+}

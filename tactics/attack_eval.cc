@@ -1,0 +1,109 @@
+// Paired evaluation of tactical policies (attack_eval.h).
+#include "tactics/attack_eval.h"
+
+#include <omp.h>
+
+#include <chrono>
+#include <exception>
+
+#include "librl/rng.h"
+
+namespace stormer::tactics {
+namespace {
+
+constexpr uint64_t kTrainingDrawStream = 0x7AC71C;
+constexpr uint64_t kTrainingNoiseStream = 0x7AC72C;
+
+AttackEpisodeRecord Record(const AttackEpisodeResult& r) { return {r.outcome, r.cycles, r.passes}; }
+
+void Summarise(AttackEvalResult* out) {
+  rl::SuccessStats stats;
+  int64_t passes = 0;
+  for (const AttackEpisodeRecord& e : out->episodes) {
+    stats.Add(e.goal(), e.cycles);
+    passes += e.passes;
+    if (e.outcome == AttackOutcome::kLost) ++out->lost;
+    if (e.outcome == AttackOutcome::kOut) ++out->out;
+    if (e.outcome == AttackOutcome::kTimeout) ++out->timeouts;
+  }
+  out->summary = stats.Summary();
+  out->mean_passes =
+      out->episodes.empty() ? 0.0 : static_cast<double>(passes) / out->episodes.size();
+}
+
+}  // namespace
+
+sim::WorldState HeldOutAttackStart(const AttackEnv& env, uint64_t set, int i) {
+  return SampleAttackStart(env.params, env.settings,
+                           rl::HeldOutStartSeed(set, static_cast<uint64_t>(i)),
+                           rl::HeldOutNoiseSeed(static_cast<uint64_t>(i)));
+}
+
+sim::WorldState TrainingAttackStart(const AttackEnv& env, uint64_t seed, int64_t episode) {
+  const uint64_t e = static_cast<uint64_t>(episode);
+  return SampleAttackStart(env.params, env.settings, rl::DeriveSeed(seed, e, kTrainingDrawStream),
+                           rl::DeriveSeed(seed, e, kTrainingNoiseStream));
+}
+
+std::vector<bool> AttackEvalResult::Goals() const {
+  std::vector<bool> g;
+  g.reserve(episodes.size());
+  for (const AttackEpisodeRecord& e : episodes) g.push_back(e.goal());
+  return g;
+}
+
+AttackEvalResult EvaluateAttack(const AttackEnv& env, const PolicyFactory& factory,
+                                const AttackEvalSettings& eval) {
+  const auto t0 = std::chrono::steady_clock::now();
+  AttackEvalResult out;
+  out.episodes.resize(static_cast<size_t>(std::max(0, eval.episodes)));
+  std::exception_ptr error;
+  const int threads = eval.threads > 0 ? eval.threads : omp_get_max_threads();
+#pragma omp parallel num_threads(threads)
+  {
+    std::unique_ptr<AttackSkills> skills;
+    AttackPolicies policies;
+    try {
+      skills = env.LoadSkills();
+      policies = factory();
+    } catch (...) {
+#pragma omp critical(stormer_attack_eval_error)
+      if (!error) error = std::current_exception();
+    }
+#pragma omp for schedule(dynamic, 4)
+    for (int i = 0; i < eval.episodes; ++i) {
+      if (!skills) continue;
+      try {
+        const AttackEpisodeResult r =
+            RunAttackEpisode(env.params, env.settings, env.rules, skills.get(),
+                             HeldOutAttackStart(env, eval.set, eval.first + i),
+                             {policies[0].get(), policies[1].get()}, false, nullptr);
+        out.episodes[i] = Record(r);
+      } catch (...) {
+#pragma omp critical(stormer_attack_eval_error)
+        if (!error) error = std::current_exception();
+      }
+    }
+  }
+  if (error) std::rethrow_exception(error);
+  Summarise(&out);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+AttackEvalResult EvaluateAttackSerial(const AttackEnv& env, AttackSkills* skills,
+                                      const std::array<AttackPolicy*, kNumAttackers>& policies,
+                                      const AttackEvalSettings& eval) {
+  const auto t0 = std::chrono::steady_clock::now();
+  AttackEvalResult out;
+  for (int i = 0; i < eval.episodes; ++i) {
+    out.episodes.push_back(Record(RunAttackEpisode(
+        env.params, env.settings, env.rules, skills,
+        HeldOutAttackStart(env, eval.set, eval.first + i), policies, false, nullptr)));
+  }
+  Summarise(&out);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace stormer::tactics

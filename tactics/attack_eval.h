@@ -1,0 +1,85 @@
+// Evaluating tactical policies on fixed episodes (METHODS.md §7): episode i of held-out set k
+// starts from SampleAttackStart(draw seed rl::HeldOutStartSeed(k, i), noise seed
+// rl::HeldOutNoiseSeed(i)), so every policy plays the same episodes (paired comparisons) and no
+// trainer ever draws them (trainers use TrainingStartSeeds). Episodes run in parallel with
+// OpenMP; each thread builds its own skills and policies, and results are kept in episode order,
+// so every figure is identical for any thread count.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "librl/eval.h"
+#include "libsim/params.h"
+#include "tactics/attack_episode.h"
+#include "tactics/attack_policy.h"
+#include "tactics/attack_task.h"
+#include "tactics/moves.h"
+
+namespace stormer::tactics {
+
+/// The environment every tactical run shares: physics, the skills' nets, the task, the moves.
+struct AttackEnv {
+  sim::Params params;
+  std::string preset = "v19";  // the skills' nets are <task>-<preset label>.net
+  std::string nets_dir;        // "" = DataDir()/nets
+  AttackSettings settings;
+  MoveRules rules;
+  /// Loads the skills (one set per thread).
+  std::unique_ptr<AttackSkills> LoadSkills() const {
+    return AttackSkills::Load(params, preset, nets_dir);
+  }
+};
+
+/// Both attackers' policies for one thread.
+using AttackPolicies = std::array<std::unique_ptr<AttackPolicy>, kNumAttackers>;
+/// Makes a fresh pair of policies (called once per thread).
+using PolicyFactory = std::function<AttackPolicies()>;
+
+/// The start state of episode i of held-out set `set`.
+sim::WorldState HeldOutAttackStart(const AttackEnv& env, uint64_t set, int i);
+/// The start state of training episode `episode` of training seed `seed` (a stream disjoint
+/// from the held-out sets).
+sim::WorldState TrainingAttackStart(const AttackEnv& env, uint64_t seed, int64_t episode);
+
+/// One evaluated episode.
+struct AttackEpisodeRecord {
+  AttackOutcome outcome = AttackOutcome::kRunning;
+  int cycles = 0;
+  int passes = 0;
+  bool goal() const { return outcome == AttackOutcome::kGoal; }
+};
+
+/// The evaluation of one policy on a set.
+struct AttackEvalResult {
+  std::vector<AttackEpisodeRecord> episodes;  // in episode order
+  rl::SuccessSummary summary;                 // goals; mean_steps = mean cycles to goal
+  int lost = 0, out = 0, timeouts = 0;        // failures by kind
+  double mean_passes = 0.0;                   // per episode
+  double seconds = 0.0;                       // wall time
+  std::vector<bool> Goals() const;
+};
+
+/// Which episodes to play.
+struct AttackEvalSettings {
+  uint64_t set = 1;  // held-out set (0 = trainers' progress set, 1 = the benchmark set)
+  int episodes = 1000;
+  int first = 0;    // episodes first .. first + episodes - 1
+  int threads = 0;  // OpenMP threads, 0 = the default
+};
+
+/// Plays the episodes with policies from `factory`. Errors (a skill file, an illegal move) are
+/// rethrown after the parallel region.
+AttackEvalResult EvaluateAttack(const AttackEnv& env, const PolicyFactory& factory,
+                                const AttackEvalSettings& eval);
+
+/// The same from a caller's skills, on one thread (for trainers that already hold skills).
+AttackEvalResult EvaluateAttackSerial(const AttackEnv& env, AttackSkills* skills,
+                                      const std::array<AttackPolicy*, kNumAttackers>& policies,
+                                      const AttackEvalSettings& eval);
+
+}  // namespace stormer::tactics

@@ -1,0 +1,72 @@
+// Tactical policies: what an attacker does at its decision points (METHODS.md §3.2, §3.6, §6).
+//
+// A policy chooses a move in the observation frame (attack_observation.h); the episode maps it to
+// the field with MirrorMove. Each attacker has its own policy object (independent learners: no
+// attacker sees the other's choice). Policies are not thread-safe: one per thread and attacker.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "librl/rng.h"
+#include "librl/smdp_q.h"
+#include "libsim/params.h"
+#include "libsim/world_state.h"
+#include "tactics/attack_observation.h"
+#include "tactics/attack_task.h"
+#include "tactics/moves.h"
+
+namespace stormer::tactics {
+
+/// What a policy sees at a decision point.
+struct AttackDecision {
+  const sim::WorldState* world = nullptr;
+  int attacker = 0;
+  const AttackObservation* obs = nullptr;
+  int previous_move = -1;  // this attacker's last move (observation frame), -1 at the start
+};
+
+/// A tactical policy.
+class AttackPolicy {
+ public:
+  virtual ~AttackPolicy() = default;
+  /// The move (observation frame) to start; must be legal for obs->has_ball. `rng` is the
+  /// episode's exploration stream (deterministic policies ignore it).
+  virtual int Choose(const AttackDecision& decision, rl::Rng* rng) = 0;
+};
+
+/// The greedy baseline (METHODS.md §3.6): without the ball, the attacker with the shorter
+/// EarliestReach intercepts (ties: attacker 0) and the other waits; with the ball, within
+/// shoot_distance of the goal centre it shoots at the variant whose shot segment has the largest
+/// defender clearance, otherwise it dribbles in the direction nearest the goal bearing.
+class GreedyPolicy : public AttackPolicy {
+ public:
+  GreedyPolicy(const sim::Params& params, const AttackSettings& settings,
+               const MoveRules& rules = {}, double shoot_distance = 18.0);
+  int Choose(const AttackDecision& decision, rl::Rng* rng) override;
+
+ private:
+  sim::Params params_;
+  AttackSettings settings_;
+  MoveRules rules_;
+  double shoot_distance_;
+};
+
+/// The learned policy: greedy (epsilon = 0) or epsilon-greedy over one attacker's Q nets, with
+/// the coordination tie-break (keep the previous move when its Q is within `tolerance` of the
+/// least).
+class QPolicy : public AttackPolicy {
+ public:
+  /// `nets` must outlive the policy and not change while it decides (read through an
+  /// evaluator of its own).
+  QPolicy(const rl::QNets* nets, double epsilon = 0.0, double tolerance = 0.0);
+  int Choose(const AttackDecision& decision, rl::Rng* rng) override;
+  void set_epsilon(double epsilon) { epsilon_ = epsilon; }
+
+ private:
+  rl::QEvaluator evaluator_;
+  double epsilon_;
+  double tolerance_;
+};
+
+}  // namespace stormer::tactics

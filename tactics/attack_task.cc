@@ -1,0 +1,227 @@
+// The attack task: settings, start sampler, defender policy, episode rules (attack_task.h).
+#include "tactics/attack_task.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "librl/text.h"
+#include "libsim/rng.h"
+
+namespace stormer::tactics {
+
+std::string AttackTaskName(const AttackSettings& s) { return s.num_defenders == 1 ? "2v1" : "2v2"; }
+
+std::string DescribeAttackSettings(const AttackSettings& s) {
+  using rl::ExactText;
+  return "num_defenders=" + std::to_string(s.num_defenders) +
+         " step_cost=" + ExactText(s.step_cost) + " max_cycles=" + std::to_string(s.max_cycles) +
+         " a1_goal_dist=[" + ExactText(s.a1_goal_dist_min) + "," + ExactText(s.a1_goal_dist_max) +
+         "] a1_bearing_max_deg=" + ExactText(s.a1_bearing_max_deg) +
+         " ball_offset=" + ExactText(s.ball_offset) +
+         " body_spread_deg=" + ExactText(s.body_spread_deg) + " a2_dist=[" +
+         ExactText(s.a2_dist_min) + "," + ExactText(s.a2_dist_max) + "] def_fraction=[" +
+         ExactText(s.def_fraction_min) + "," + ExactText(s.def_fraction_max) +
+         "] def_offset_max=" + ExactText(s.def_offset_max) +
+         " min_separation=" + ExactText(s.min_separation) +
+         " def_ball_min_dist=" + ExactText(s.def_ball_min_dist) +
+         " defender_dash_power=" + ExactText(s.defender_dash_power) +
+         " turn_threshold_deg=" + ExactText(s.turn_threshold_deg) +
+         " reach_horizon=" + std::to_string(s.reach_horizon);
+}
+
+void ValidateAttackSettings(const AttackSettings& s) {
+  auto fail = [](const std::string& what) {
+    throw std::invalid_argument("attack settings: " + what);
+  };
+  if (s.num_defenders != 1 && s.num_defenders != 2) fail("num_defenders must be 1 or 2");
+  if (!(s.step_cost >= 0.0 && s.step_cost < 1.0)) fail("step_cost must be in [0, 1)");
+  if (s.max_cycles < 1 || s.max_cycles > 100000) fail("max_cycles must be in 1..100000");
+  if (!(s.a1_goal_dist_min > 2.0 && s.a1_goal_dist_min <= s.a1_goal_dist_max &&
+        s.a1_goal_dist_max < 50.0)) {
+    fail("a1_goal_dist must satisfy 2 < min <= max < 50");
+  }
+  if (!(s.a1_bearing_max_deg >= 0.0 && s.a1_bearing_max_deg <= 80.0)) {
+    fail("a1_bearing_max_deg must be in [0, 80]");
+  }
+  if (!(s.ball_offset >= 0.0 && s.ball_offset < 1.0)) fail("ball_offset must be in [0, 1)");
+  if (!(s.a2_dist_min >= s.min_separation && s.a2_dist_min <= s.a2_dist_max &&
+        s.a2_dist_max <= 40.0)) {
+    fail("a2_dist must satisfy min_separation <= min <= max <= 40");
+  }
+  if (!(s.def_fraction_min > 0.0 && s.def_fraction_min <= s.def_fraction_max &&
+        s.def_fraction_max < 1.0)) {
+    fail("def_fraction must satisfy 0 < min <= max < 1");
+  }
+  if (!(s.def_offset_max >= 0.0 && s.def_offset_max <= 20.0)) {
+    fail("def_offset_max must be in [0, 20]");
+  }
+  if (!(s.min_separation >= 0.0 && s.min_separation <= 5.0)) {
+    fail("min_separation must be in [0, 5]");
+  }
+  if (!(s.def_ball_min_dist >= 1.2 && s.def_ball_min_dist <= 10.0)) {
+    fail("def_ball_min_dist must be in [1.2, 10]");
+  }
+  if (!(s.defender_dash_power > 0.0 && s.defender_dash_power <= 100.0)) {
+    fail("defender_dash_power must be in (0, 100]");
+  }
+  if (!(s.turn_threshold_deg > 0.0 && s.turn_threshold_deg < 180.0)) {
+    fail("turn_threshold_deg must be in (0, 180)");
+  }
+  if (s.reach_horizon < 1 || s.reach_horizon > 1000) fail("reach_horizon must be in 1..1000");
+}
+
+namespace {
+
+bool InsidePitch(sim::Vec2 p, double margin) {
+  return std::fabs(p.x) < sim::kPitchHalfLength - margin &&
+         std::fabs(p.y) < sim::kPitchHalfWidth - margin;
+}
+
+}  // namespace
+
+sim::WorldState SampleAttackStart(const sim::Params& params, const AttackSettings& s,
+                                  uint64_t draw_seed, uint64_t noise_seed) {
+  ValidateAttackSettings(s);
+  sim::Rng draw(draw_seed, 0xA77AC);
+  for (;;) {
+    sim::WorldState w = sim::MakeWorld(params, noise_seed);
+    // Attacker 1 and the ball.
+    const double d1 = draw.Uniform(s.a1_goal_dist_min, s.a1_goal_dist_max);
+    const double bearing = sim::Deg2Rad(draw.Uniform(-s.a1_bearing_max_deg, s.a1_bearing_max_deg));
+    const sim::Vec2 a1 = kAttackGoal + sim::Vec2{-d1 * std::cos(bearing), d1 * std::sin(bearing)};
+    const double spread = sim::Deg2Rad(s.body_spread_deg);
+    const double body1 =
+        sim::NormalizeAngle((kAttackGoal - a1).Th() + draw.Uniform(-spread, spread));
+    const sim::Vec2 ball = a1 + sim::Vec2::Polar(s.ball_offset, body1);
+    // Attacker 2: 5-15 m from A1 in any direction, inside the attacking half.
+    const double d2 = draw.Uniform(s.a2_dist_min, s.a2_dist_max);
+    const double dir2 = draw.Uniform(-sim::kPi, sim::kPi);
+    const sim::Vec2 a2 = a1 + sim::Vec2::Polar(d2, dir2);
+    const double body2 =
+        sim::NormalizeAngle((kAttackGoal - a2).Th() + draw.Uniform(-spread, spread));
+    // Defenders between the ball and the goal centre, shifted sideways.
+    sim::Vec2 defs[2];
+    const sim::Vec2 to_goal = kAttackGoal - ball;
+    const sim::Vec2 normal = sim::Vec2{-to_goal.y, to_goal.x} / to_goal.R();
+    for (int k = 0; k < s.num_defenders; ++k) {
+      const double f = draw.Uniform(s.def_fraction_min, s.def_fraction_max);
+      const double off = draw.Uniform(-s.def_offset_max, s.def_offset_max);
+      defs[k] = ball + to_goal * f + normal * off;
+    }
+    // Rejection: inside the pitch, separations.
+    bool ok = a2.x > 0.0 && InsidePitch(a2, 1.0) && InsidePitch(a1, 1.0);
+    sim::Vec2 all[4] = {a1, a2, defs[0], defs[1]};
+    const int n = kNumAttackers + s.num_defenders;
+    for (int i = 0; i < n && ok; ++i) {
+      if (!InsidePitch(all[i], 0.5)) ok = false;
+      for (int j = i + 1; j < n && ok; ++j) {
+        if ((all[i] - all[j]).R() < s.min_separation) ok = false;
+      }
+      if (i >= kFirstDefender && (all[i] - ball).R() < s.def_ball_min_dist) ok = false;
+    }
+    if (!ok) continue;
+    w.AddPlayer(params, sim::Side::kLeft, 1, a1, body1);
+    w.AddPlayer(params, sim::Side::kLeft, 2, a2, body2);
+    for (int k = 0; k < s.num_defenders; ++k) {
+      w.AddPlayer(params, sim::Side::kRight, k + 1, defs[k], (ball - defs[k]).Th());
+    }
+    w.ball.pos = ball;
+    w.referee.prev_ball_pos = ball;
+    w.referee.stuck_ref = ball;
+    return w;
+  }
+}
+
+Reach EarliestReach(const sim::Params& params, const sim::WorldState& w, int player,
+                    double dash_power, double turn_threshold_deg, int horizon) {
+  const sim::Player& p = w.players[player];
+  const double radius = p.type.player_size + params.ball_size + p.type.kickable_margin;
+  const double accel = dash_power * p.type.dash_power_rate * p.effort;
+  const double turn_threshold = sim::Deg2Rad(turn_threshold_deg);
+  // run: distance covered after t cycles of dashing from rest (server order: accelerate, clamp
+  // the speed, move, decay); drift: the displacement of the current velocity.
+  double run_prev = 0.0, run = 0.0, speed = 0.0;
+  double ball_decay_pow = 1.0, player_decay_pow = 1.0;
+  sim::Vec2 ball = w.ball.pos;
+  for (int t = 0; t <= horizon; ++t) {
+    const double ball_shift = (1.0 - ball_decay_pow) / (1.0 - params.ball_decay);
+    ball = w.ball.pos + w.ball.vel * ball_shift;
+    const double drift_shift = (1.0 - player_decay_pow) / (1.0 - p.type.player_decay);
+    const sim::Vec2 from = p.pos + p.vel * drift_shift;
+    const sim::Vec2 to_ball = ball - p.pos;
+    const bool needs_turn = to_ball.R() > radius &&
+                            std::fabs(sim::NormalizeAngle(to_ball.Th() - p.body)) > turn_threshold;
+    const double covered = needs_turn ? run_prev : run;
+    if ((ball - from).R() - radius <= covered) return {t, ball};
+    // Advance one cycle.
+    ball_decay_pow *= params.ball_decay;
+    player_decay_pow *= p.type.player_decay;
+    run_prev = run;
+    speed = std::fmin(speed + accel, p.type.player_speed_max);
+    run += speed;
+    speed *= p.type.player_decay;
+  }
+  return {horizon + 1, ball};
+}
+
+sim::Command DefenderCommand(const sim::Params& params, const AttackSettings& s,
+                             const sim::WorldState& w, int defender) {
+  const sim::Player& p = w.players[defender];
+  const Reach reach = EarliestReach(params, w, defender, s.defender_dash_power,
+                                    s.turn_threshold_deg, s.reach_horizon);
+  sim::Vec2 to = reach.point - p.pos;
+  if (to.R() < 1e-6) to = w.ball.pos - p.pos;
+  const double error = sim::NormalizeAngle(to.Th() - p.body);
+  if (std::fabs(error) > sim::Deg2Rad(s.turn_threshold_deg)) {
+    // The moment that turns by `error` at the current speed (the server divides by
+    // 1 + inertia_moment * speed); Step clamps it to the legal range.
+    const double moment = sim::Rad2Deg(error) * (1.0 + p.type.inertia_moment * p.vel.R());
+    return sim::Command::Turn(moment);
+  }
+  return sim::Command::Dash(s.defender_dash_power);
+}
+
+const char* AttackOutcomeName(AttackOutcome o) {
+  switch (o) {
+    case AttackOutcome::kRunning:
+      return "running";
+    case AttackOutcome::kGoal:
+      return "goal";
+    case AttackOutcome::kLost:
+      return "lost";
+    case AttackOutcome::kOut:
+      return "out";
+    case AttackOutcome::kTimeout:
+      return "timeout";
+  }
+  return "?";
+}
+
+AttackOutcome ClassifyCycle(const sim::Params& params, const AttackSettings& s,
+                            const sim::WorldState& w, const sim::StepEvents& events) {
+  if (events.goal_l) return AttackOutcome::kGoal;
+  if (events.goal_r || events.ball_out || w.mode != sim::PlayMode::kPlayOn) {
+    return AttackOutcome::kOut;
+  }
+  for (int d = kFirstDefender; d < w.num_players; ++d) {
+    if (sim::Kickable(params, w, d)) return AttackOutcome::kLost;
+  }
+  if (w.cycle >= s.max_cycles) return AttackOutcome::kTimeout;
+  return AttackOutcome::kRunning;
+}
+
+int BallHolder(const sim::Params& params, const sim::WorldState& w) {
+  int best = -1;
+  double best_d = 0.0;
+  for (int i = 0; i < w.num_players; ++i) {
+    if (!sim::Kickable(params, w, i)) continue;
+    const double d = (w.players[i].pos - w.ball.pos).R();
+    if (best < 0 || d < best_d) {
+      best = i;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+}  // namespace stormer::tactics

@@ -1,0 +1,120 @@
+// Learning the 2v1 / 2v2 attack (METHODS.md §3.5, §4, §5): two independent learners, each with
+// its own 23 per-move Q nets, learning from the same costs without seeing each other's choices.
+//
+// Learners:
+//   iql         online SMDP Q-learning, one gradient step per transition, step size lr
+//   optimistic  the same with asymmetric step sizes (lr when the target lowers Q, lr_up when it
+//               raises it) and the coordination tie-break (keep the previous move when its Q is
+//               within `tolerance` of the least): the softened Lauer-Riedmiller rule
+//   nfq         growing-batch NFQ: every nfq_every episodes, nfq_iterations fits of fresh nets
+//               with Rprop on all transitions so far
+// Exploration: epsilon-greedy, epsilon falling linearly from epsilon_start to epsilon_end over
+// the run's episodes.
+//
+// Data flow per round: `batch` training episodes (TrainingAttackStart(seed, e)) are played in
+// parallel with the nets frozen, each with its own exploration stream; their transitions are
+// then applied in episode order (agent 0's, then agent 1's). So results are identical for any
+// thread count, and a run resumed from a checkpoint (taken at a round boundary) ends with exactly
+// the nets of an uninterrupted one. Every eval_every episodes the greedy policy is scored on the
+// progress set (held-out set 0, eval_episodes episodes): a learning-curve point, a checkpoint,
+// and a progress report.
+//
+// Output: one net file with both agents' nets (agent 0's 23, then agent 1's), the curve as CSV
+// and SVG (with greedy's progress-set rate and the paper's rate as reference lines), and the
+// checkpoint.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "librl/learning_curve.h"
+#include "librl/net_file.h"
+#include "librl/settings_table.h"
+#include "librl/smdp_q.h"
+#include "tactics/attack_eval.h"
+
+namespace stormer::tactics {
+
+/// Everything a training run is given.
+struct AttackTrainSettings {
+  std::string task = "2v1";            // 2v1 or 2v2
+  std::string learner = "optimistic";  // iql, optimistic or nfq
+  std::string preset = "v19";          // physics and the skills' nets
+  std::string nets_dir;                // the skills' nets ("" = DataDir()/nets)
+  uint64_t seed = 1;
+  int threads = 0;           // OpenMP threads, 0 = all; same results for any
+  int64_t episodes = 20000;  // training episodes
+  int batch = 50;            // episodes per round (played with frozen nets)
+  double epsilon_start = 0.1;
+  double epsilon_end = 0.02;
+  double lr = 0.1;            // iql step; optimistic: step when the target lowers Q
+  double lr_up = 0.02;        // optimistic: step when the target raises Q
+  double tolerance = 0.005;   // optimistic: coordination tie-break
+  std::string hidden = "16";  // hidden layer sizes, comma-separated
+  double init_range = 0.1;    // initial weights uniform in [-this, this]
+  int nfq_every = 1000;       // nfq: episodes between fits
+  int nfq_iterations = 2;     // nfq: iterations per fit
+  int nfq_epochs = 300;       // nfq: Rprop epochs per iteration
+  int eval_every = 5000;      // episodes between learning-curve points
+  int eval_episodes = 200;    // progress-set episodes per point
+  std::string out;            // net file ("" = tactic-<task>-<learner>-seed<N>.net)
+  std::string curve_csv;      // "" = out with .csv
+  std::string curve_svg;      // "" = out with .svg
+  std::string checkpoint;     // "" = out with .ckpt
+  bool resume = false;        // continue from the checkpoint
+};
+
+/// The settings table (flags, printing, resume keys, net-file metadata).
+rl::SettingsTable<AttackTrainSettings> AttackTrainTable();
+/// Paths derived and values checked (std::invalid_argument / rl::SettingError naming the
+/// setting).
+AttackTrainSettings ResolveAttackTrainSettings(const AttackTrainSettings& settings);
+/// The environment of a task name ("2v1" / "2v2") on a preset.
+AttackEnv MakeAttackEnv(const std::string& task, const std::string& preset,
+                        const std::string& nets_dir);
+
+/// The paper's learned scoring rate of a task (0.85 / 0.55) and greedy's (0.35 / 0.10).
+double PaperLearnedRate(const std::string& task);
+double PaperGreedyRate(const std::string& task);
+
+/// Observers of a run.
+struct AttackTrainCallbacks {
+  std::function<void(const rl::CurvePoint&)> progress;  // after each curve point's checkpoint
+  const std::atomic<bool>* stop = nullptr;  // polled after every round; stops with a checkpoint
+};
+
+/// What a run did.
+struct AttackTrainResult {
+  AttackTrainSettings settings;  // resolved
+  bool stopped = false;
+  bool resumed = false;
+  int64_t episodes_done = 0;
+  int64_t transitions = 0;            // SMDP transitions learned from (both agents)
+  double wall_seconds = 0.0;          // across resumes
+  double greedy_progress_rate = 0.0;  // greedy on the progress set
+  std::vector<rl::CurvePoint> curve;
+};
+
+/// Runs (or resumes) the training; throws std::invalid_argument / rl::SettingError for bad
+/// settings, rl::FileError for unusable files.
+AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
+                              const AttackTrainCallbacks& callbacks = {});
+
+/// Both agents' trained nets from a tactic net file, checked against the task; throws
+/// rl::FileError naming the file.
+struct AttackNets {
+  std::array<rl::QNets, kNumAttackers> agents;
+  rl::NetFile file;
+};
+AttackNets LoadAttackNets(const std::string& path, const AttackEnv& env,
+                          const rl::QFeatureMap* map);
+
+/// "tactic-<task>-<learner>-<preset label>.net" in nets_dir ("" = DataDir()/nets): the shipped
+/// nets the benchmark plays.
+std::string ShippedAttackNetPath(const std::string& nets_dir, const std::string& task,
+                                 const std::string& learner, const std::string& preset);
+
+}  // namespace stormer::tactics

@@ -1,0 +1,311 @@
+// Tests of the attack task (tactics/attack_task.h): the start sampler, the defender policy, the
+// episode rules, and the episode loop's decision points (tactics/attack_episode.h).
+#include "tactics/attack_task.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "libsim/step.h"
+#include "tactics/attack_episode.h"
+#include "tactics/attack_eval.h"
+#include "tactics/attack_observation.h"
+
+namespace stormer::tactics {
+namespace {
+
+sim::Params V19() { return sim::LoadPreset("v19"); }
+
+AttackSettings Settings(int defenders) {
+  AttackSettings s;
+  s.num_defenders = defenders;
+  return s;
+}
+
+// A world with two attackers and `defenders` defenders at the given spots, ball at `ball`.
+sim::WorldState Scene(const sim::Params& p, sim::Vec2 a1, sim::Vec2 a2, std::vector<sim::Vec2> defs,
+                      sim::Vec2 ball, sim::Vec2 ball_vel = {}) {
+  sim::WorldState w = sim::MakeWorld(p, 7);
+  w.AddPlayer(p, sim::Side::kLeft, 1, a1, 0.0);
+  w.AddPlayer(p, sim::Side::kLeft, 2, a2, 0.0);
+  for (size_t k = 0; k < defs.size(); ++k) {
+    w.AddPlayer(p, sim::Side::kRight, static_cast<int>(k) + 1, defs[k], sim::kPi);
+  }
+  w.ball.pos = ball;
+  w.ball.vel = ball_vel;
+  w.referee.prev_ball_pos = ball;
+  w.referee.stuck_ref = ball;
+  return w;
+}
+
+TEST(AttackStart, SatisfiesTheSamplerRulesAndIsDeterministic) {
+  const sim::Params p = V19();
+  for (int nd : {1, 2}) {
+    const AttackSettings s = Settings(nd);
+    for (uint64_t seed = 0; seed < 300; ++seed) {
+      const sim::WorldState w = SampleAttackStart(p, s, seed, 99);
+      ASSERT_EQ(w.num_players, 2 + nd);
+      EXPECT_TRUE(w == SampleAttackStart(p, s, seed, 99));
+      const double d1 = (w.players[0].pos - kAttackGoal).R();
+      EXPECT_GE(d1, s.a1_goal_dist_min - 1e-9);
+      EXPECT_LE(d1, s.a1_goal_dist_max + 1e-9);
+      const sim::Vec2 rel = w.players[0].pos - kAttackGoal;
+      EXPECT_LE(std::fabs(sim::Rad2Deg(std::atan2(rel.y, -rel.x))), s.a1_bearing_max_deg + 1e-9);
+      EXPECT_TRUE(sim::Kickable(p, w, 0));
+      EXPECT_EQ(BallHolder(p, w), 0);
+      const double d12 = (w.players[1].pos - w.players[0].pos).R();
+      EXPECT_GE(d12, s.a2_dist_min - 1e-9);
+      EXPECT_LE(d12, s.a2_dist_max + 1e-9);
+      EXPECT_GT(w.players[1].pos.x, 0.0);
+      for (int i = 0; i < w.num_players; ++i) {
+        EXPECT_EQ(w.players[i].vel, (sim::Vec2{}));
+        EXPECT_EQ(w.players[i].side, i < 2 ? sim::Side::kLeft : sim::Side::kRight);
+        for (int j = i + 1; j < w.num_players; ++j) {
+          EXPECT_GE((w.players[i].pos - w.players[j].pos).R(), s.min_separation);
+        }
+        if (i >= kFirstDefender) {
+          EXPECT_GE((w.players[i].pos - w.ball.pos).R(), s.def_ball_min_dist);
+          // On the ball-goal segment's band: the projection is a fraction in range.
+          const sim::Vec2 to_goal = kAttackGoal - w.ball.pos;
+          const double f = (w.players[i].pos - w.ball.pos).Dot(to_goal) / to_goal.R2();
+          EXPECT_GE(f, s.def_fraction_min - 1e-9);
+          EXPECT_LE(f, s.def_fraction_max + 1e-9);
+        }
+      }
+    }
+  }
+  EXPECT_FALSE(SampleAttackStart(p, Settings(1), 1, 99) ==
+               SampleAttackStart(p, Settings(1), 2, 99));
+}
+
+TEST(AttackStart, BadSettingsAreRefused) {
+  AttackSettings s;
+  s.num_defenders = 3;
+  EXPECT_THROW(ValidateAttackSettings(s), std::invalid_argument);
+  s = AttackSettings{};
+  s.def_fraction_max = 1.5;
+  EXPECT_THROW(ValidateAttackSettings(s), std::invalid_argument);
+  EXPECT_NO_THROW(ValidateAttackSettings(AttackSettings{}));
+}
+
+TEST(AttackRules, GoalLostOutAndTimeout) {
+  const sim::Params p = V19();
+  const AttackSettings s = Settings(1);
+  sim::Command none[4];
+  // A ball rolling fast into the goal: a goal within a few cycles.
+  {
+    sim::WorldState w = Scene(p, {30, 10}, {30, -10}, {{20, 20}}, {50.0, 0.0}, {2.0, 0.0});
+    AttackOutcome o = AttackOutcome::kRunning;
+    for (int t = 0; t < 10 && o == AttackOutcome::kRunning; ++t) {
+      o = ClassifyCycle(p, s, w, sim::Step(p, &w, std::span<const sim::Command>(none, 3)));
+    }
+    EXPECT_EQ(o, AttackOutcome::kGoal);
+  }
+  // A ball rolling to a defender: lost.
+  {
+    sim::WorldState w = Scene(p, {30, 10}, {30, -10}, {{40, 0}}, {38.0, 0.0}, {1.0, 0.0});
+    AttackOutcome o = AttackOutcome::kRunning;
+    for (int t = 0; t < 10 && o == AttackOutcome::kRunning; ++t) {
+      o = ClassifyCycle(p, s, w, sim::Step(p, &w, std::span<const sim::Command>(none, 3)));
+    }
+    EXPECT_EQ(o, AttackOutcome::kLost);
+  }
+  // Over the touch line: out.
+  {
+    sim::WorldState w = Scene(p, {30, 10}, {30, -10}, {{40, 0}}, {30.0, 33.0}, {0.0, 2.0});
+    AttackOutcome o = AttackOutcome::kRunning;
+    for (int t = 0; t < 10 && o == AttackOutcome::kRunning; ++t) {
+      o = ClassifyCycle(p, s, w, sim::Step(p, &w, std::span<const sim::Command>(none, 3)));
+    }
+    EXPECT_EQ(o, AttackOutcome::kOut);
+  }
+  // Wide of the post over the goal line: out, not a goal.
+  {
+    sim::WorldState w = Scene(p, {30, 10}, {30, -10}, {{20, 20}}, {50.0, 12.0}, {2.0, 0.0});
+    AttackOutcome o = AttackOutcome::kRunning;
+    for (int t = 0; t < 10 && o == AttackOutcome::kRunning; ++t) {
+      o = ClassifyCycle(p, s, w, sim::Step(p, &w, std::span<const sim::Command>(none, 3)));
+    }
+    EXPECT_EQ(o, AttackOutcome::kOut);
+  }
+  // Nothing happening: a timeout exactly at max_cycles.
+  {
+    AttackSettings short_run = s;
+    short_run.max_cycles = 7;
+    sim::WorldState w = Scene(p, {30, 10}, {30, -10}, {{20, 20}}, {0.0, 0.0});
+    AttackOutcome o = AttackOutcome::kRunning;
+    int t = 0;
+    while (o == AttackOutcome::kRunning) {
+      o = ClassifyCycle(p, short_run, w, sim::Step(p, &w, std::span<const sim::Command>(none, 3)));
+      ++t;
+    }
+    EXPECT_EQ(o, AttackOutcome::kTimeout);
+    EXPECT_EQ(t, 7);
+  }
+}
+
+TEST(Defender, EarliestReachMatchesARealRun) {
+  const sim::Params p = V19();
+  // Ball at rest 10 m in front of a player facing it: the predicted cycle is when a real,
+  // noise-free run of full dashes first has it kickable.
+  for (double dist : {2.0, 5.0, 10.0, 17.0}) {
+    sim::WorldState w = Scene(p, {0, 10}, {0, -10}, {{10.0, 0.0}}, {10.0 - dist, 0.0});
+    const Reach r = EarliestReach(p, w, 2, 100.0, 10.0, 60);
+    sim::Command c[3] = {sim::Command::None(), sim::Command::None(), sim::Command::Dash(100.0)};
+    int t = 0;
+    while (!sim::Kickable(p, w, 2) && t < 100) {
+      sim::Step(p, &w, std::span<const sim::Command>(c, 3), {.noise = false, .referee = false});
+      ++t;
+    }
+    EXPECT_EQ(r.cycles, t) << "distance " << dist;
+  }
+}
+
+TEST(Defender, TurnsTowardsTheBallThenRuns) {
+  const sim::Params p = V19();
+  const AttackSettings s = Settings(1);
+  // Body pi (facing -x): ball behind at +x -> turn; ball in front -> dash.
+  sim::WorldState behind = Scene(p, {0, 10}, {0, -10}, {{10.0, 0.0}}, {20.0, 0.0});
+  EXPECT_EQ(DefenderCommand(p, s, behind, 2).type, sim::CommandType::kTurn);
+  sim::WorldState ahead = Scene(p, {0, 10}, {0, -10}, {{10.0, 0.0}}, {0.0, 0.5});
+  const sim::Command c = DefenderCommand(p, s, ahead, 2);
+  EXPECT_EQ(c.type, sim::CommandType::kDash);
+  EXPECT_DOUBLE_EQ(c.left.power, s.defender_dash_power);
+  // The defender of a real episode gets to a ball nobody plays.
+  sim::WorldState w = Scene(p, {0, 10}, {0, -10}, {{10.0, 0.0}}, {20.0, 3.0});
+  sim::Command cmds[3];
+  AttackOutcome o = AttackOutcome::kRunning;
+  for (int t = 0; t < 200 && o == AttackOutcome::kRunning; ++t) {
+    cmds[2] = DefenderCommand(p, s, w, 2);
+    o = ClassifyCycle(p, s, w, sim::Step(p, &w, std::span<const sim::Command>(cmds, 3)));
+  }
+  EXPECT_EQ(o, AttackOutcome::kLost);
+}
+
+// A policy that plays a fixed script of moves (observation frame), then waits / holds.
+class ScriptPolicy : public AttackPolicy {
+ public:
+  explicit ScriptPolicy(std::vector<int> script) : script_(std::move(script)) {}
+  int Choose(const AttackDecision& d, rl::Rng*) override {
+    decisions.push_back(d.world->cycle);
+    if (next_ < script_.size() && IsBallMove(script_[next_]) == d.obs->has_ball) {
+      return script_[next_++];
+    }
+    return d.obs->has_ball ? kHold : kWait;
+  }
+  std::vector<int> decisions;
+
+ private:
+  std::vector<int> script_;
+  size_t next_ = 0;
+};
+
+TEST(AttackEpisode, APassReceptionEndsBothMovesAtOnce) {
+  const sim::Params p = V19();
+  AttackEnv env;
+  env.params = p;
+  env.settings = Settings(1);
+  std::unique_ptr<AttackSkills> skills = env.LoadSkills();
+  // A1 at (30, 5) with the ball, A2 at (30, -5), the defender far away behind them.
+  sim::WorldState w = Scene(p, {30, 5}, {30, -5}, {{0.0, 30.0}}, {30.6, 5.0});
+  w.players[0].body = -sim::kPi / 2;  // facing the teammate
+  ScriptPolicy passer({kPass});
+  ScriptPolicy receiver({kIntercept});
+  int reception = -1;
+  EpisodeHooks hooks;
+  hooks.on_cycle = [&](const sim::WorldState& s) {
+    if (reception < 0 && BallHolder(p, s) == 1) reception = s.cycle;
+  };
+  const AttackEpisodeResult r = RunAttackEpisode(p, env.settings, env.rules, skills.get(), w,
+                                                 {&passer, &receiver}, true, nullptr, &hooks);
+  ASSERT_GT(reception, 0) << "the pass never arrived";
+  EXPECT_EQ(r.passes, 1);
+  // Both decide in the reception cycle.
+  auto decided_at = [](const ScriptPolicy& s, int cycle) {
+    for (int c : s.decisions) {
+      if (c == cycle) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(decided_at(passer, reception));
+  EXPECT_TRUE(decided_at(receiver, reception));
+  // The recorded transitions chain: each one's next observation is the next one's start.
+  for (int i = 0; i < kNumAttackers; ++i) {
+    const auto& ts = r.transitions[i];
+    ASSERT_FALSE(ts.empty());
+    for (size_t k = 0; k + 1 < ts.size(); ++k) {
+      EXPECT_EQ(ts[k].outcome, rl::SmdpOutcome::kContinue);
+      EXPECT_TRUE(ts[k].next_obs == ts[k + 1].obs);
+      EXPECT_GT(ts[k].cost, 0.0);
+    }
+    EXPECT_NE(ts.back().outcome, rl::SmdpOutcome::kContinue);
+    double cost = 0.0;
+    for (const rl::SmdpTransition& t : ts) cost += t.cost;
+    EXPECT_NEAR(cost, env.settings.step_cost * r.cycles, 1e-12);
+  }
+}
+
+// Chooses uniformly among the legal moves (the episode's exploration stream).
+class RandomPolicy : public AttackPolicy {
+ public:
+  int Choose(const AttackDecision& d, rl::Rng* rng) override {
+    const int first = d.obs->has_ball ? kPass : 0;
+    const int count = d.obs->has_ball ? kNumMoves - kPass : kPass;
+    return first + rng->UniformInt(count);
+  }
+};
+
+TEST(AttackEpisode, EveryPolicyPlaysEveryEpisodeToAnEnd) {
+  AttackEnv env;
+  env.params = V19();
+  for (int nd : {1, 2}) {
+    env.settings = Settings(nd);
+    std::unique_ptr<AttackSkills> skills = env.LoadSkills();
+    GreedyPolicy g0(env.params, env.settings), g1(env.params, env.settings);
+    RandomPolicy r0, r1;
+    for (int i = 0; i < 40; ++i) {
+      const sim::WorldState start = HeldOutAttackStart(env, 3, i);
+      rl::Rng rng(i, 5);
+      for (int which = 0; which < 2; ++which) {
+        const std::array<AttackPolicy*, 2> pol = which == 0
+                                                     ? std::array<AttackPolicy*, 2>{&g0, &g1}
+                                                     : std::array<AttackPolicy*, 2>{&r0, &r1};
+        const AttackEpisodeResult r = RunAttackEpisode(env.params, env.settings, env.rules,
+                                                       skills.get(), start, pol, true, &rng);
+        EXPECT_NE(r.outcome, AttackOutcome::kRunning);
+        EXPECT_GE(r.cycles, 1);
+        EXPECT_LE(r.cycles, env.settings.max_cycles);
+        EXPECT_GE(r.decisions, 2);
+        const bool goal = r.outcome == AttackOutcome::kGoal;
+        EXPECT_DOUBLE_EQ(r.cost, env.settings.step_cost * r.cycles + (goal ? 0.0 : 1.0));
+      }
+    }
+  }
+}
+
+TEST(AttackEval, IsIdenticalForAnyThreadCount) {
+  AttackEnv env;
+  env.params = V19();
+  env.settings = Settings(2);
+  const PolicyFactory greedy = [&env]() {
+    AttackPolicies p;
+    for (auto& q : p) q = std::make_unique<GreedyPolicy>(env.params, env.settings);
+    return p;
+  };
+  AttackEvalSettings e;
+  e.episodes = 60;
+  e.threads = 1;
+  const AttackEvalResult one = EvaluateAttack(env, greedy, e);
+  e.threads = 2;
+  const AttackEvalResult two = EvaluateAttack(env, greedy, e);
+  ASSERT_EQ(one.episodes.size(), two.episodes.size());
+  for (size_t i = 0; i < one.episodes.size(); ++i) {
+    EXPECT_EQ(one.episodes[i].outcome, two.episodes[i].outcome) << i;
+    EXPECT_EQ(one.episodes[i].cycles, two.episodes[i].cycles) << i;
+  }
+  EXPECT_EQ(one.summary, two.summary);
+}
+
+}  // namespace
+}  // namespace stormer::tactics
