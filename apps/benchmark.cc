@@ -1,4 +1,8 @@
 // benchmark: prints measured figures.
+// - With no task flag, or `--tactics`: the main job (tactics/attack_bench.h): for 2v1 and 2v2,
+//   greedy, PPQ and the learned policies (shipped nets) on the same held-out episodes
+//   (--test-set, default 1): scoring rate, n, Wilson 95 % interval, mean cycles, McNemar p
+//   against greedy, the paper's figures; a few episodes per policy as .rcg logs (--rcg-dir).
 // - `--sim` times the simulator (cycles per second for one player and the ball, a noisy 2v2
 //   world on one thread, and a batch of 2v2 worlds on all cores); the default task.
 // - `--skill NAME|all` evaluates a move's shipped nets (data/nets/<task>-<preset>.net) against
@@ -7,7 +11,8 @@
 // - `--train NAME|all` times learning: per variant, seconds from a fresh net to the move's target
 //   rate (or --target) on the held-out progress set, under --preset.
 // - `--decide NAME|all` times the learned skills' decisions per second on one core.
-// With --json it prints one JSON array of rows (sim rows first, then skill rows, then training).
+// With --json it prints one JSON array of rows (tactics rows first, then sim, skill and training
+// rows).
 // Exit codes: 0 ok, 2 bad input (flags, preset, a missing or mismatched net file), 1 other.
 #include <omp.h>
 
@@ -23,6 +28,7 @@
 #include "libsim/bench/sim_bench.h"
 #include "libsim/params.h"
 #include "skills/skill_table.h"
+#include "tactics/attack_bench.h"
 
 namespace {
 
@@ -54,7 +60,9 @@ int main(int argc, char** argv) {
   choices.push_back("all");
   CLI::App app{"stormer benchmark: simulator throughput and learned skills"};
   bool sim = false;
+  bool tactics_rows = false;
   bool json = false;
+  stormer::tactics::AttackBenchSettings attack;
   std::string preset = "v19";
   std::string skill;
   std::string variants;
@@ -65,7 +73,9 @@ int main(int argc, char** argv) {
   stormer::sim::SimBenchSettings settings;
   skills::SkillBenchSettings bench;
   skills::TrainBenchSettings train_bench;
-  app.add_flag("--sim", sim, "measure simulator cycles per second (default task)");
+  app.add_flag("--tactics", tactics_rows,
+               "2v1 and 2v2: greedy, PPQ and learned policies on held-out episodes (default task)");
+  app.add_flag("--sim", sim, "measure simulator cycles per second");
   app.add_option("--skill", skill, "evaluate a learned skill against its baseline, or all")
       ->check(CLI::IsMember(choices));
   app.add_option("--train", train, "time learning a skill from a fresh net, or all")
@@ -101,11 +111,17 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--presets", presets, "--skill: presets (names or conf files)")
       ->capture_default_str();
-  app.add_option("--episodes", bench.episodes, "--skill: held-out starts per row")
+  app.add_option("--rcg-dir", attack.rcg_dir,
+                 "--tactics: directory for the .rcg logs of a few episodes per policy ('' = none)")
+      ->capture_default_str();
+  app.add_option("--rcg-episodes", attack.rcg_episodes, "--tactics: logged episodes per policy")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  app.add_option("--episodes", bench.episodes, "--skill, --tactics: held-out episodes per row")
       ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
   app.add_option("--test-set", bench.test_set,
-                 "--skill: held-out start set (1 = the benchmark set; any other id is a fresh "
+                 "--skill, --tactics: held-out set (1 = the benchmark set; any other id is a fresh "
                  "set never used in training or progress)")
       ->check(CLI::Range(uint64_t{0}, uint64_t{1} << 32))
       ->capture_default_str();
@@ -113,7 +129,7 @@ int main(int argc, char** argv) {
   app.add_flag("--allow-missing", bench.allow_missing,
                "--skill: skip the learned row of a missing net instead of failing");
   if (const int code = apps::ParseOrExit(app, argc, argv, "benchmark"); code >= 0) return code;
-  if (!sim && skill.empty() && train.empty() && decide.empty()) sim = true;  // the default
+  if (!sim && skill.empty() && train.empty() && decide.empty()) tactics_rows = true;  // main job
   if (settings.threads > 0) omp_set_num_threads(settings.threads);
 
   return apps::GuardedRun("benchmark", [&]() {
@@ -130,6 +146,29 @@ int main(int argc, char** argv) {
       throw std::invalid_argument("--variants: name one skill, not all");
     }
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    if (tactics_rows) {
+      attack.preset = preset;
+      attack.nets_dir = bench.nets_dir;
+      attack.test_set = bench.test_set;
+      attack.episodes = bench.episodes;
+      attack.threads = settings.threads;
+      attack.allow_missing = bench.allow_missing;
+      std::vector<std::string> notes;
+      const std::vector<stormer::tactics::AttackBenchRow> attack_rows =
+          stormer::tactics::RunAttackBenchmark(attack, &notes);
+      for (const std::string& note : notes) std::fprintf(stderr, "benchmark: %s\n", note.c_str());
+      if (json) {
+        for (const auto& r : attack_rows) rows.push_back(stormer::tactics::AttackBenchRowJson(r));
+      } else {
+        std::printf(
+            "benchmark --tactics: preset %s, %d held-out episodes per row (set %llu), noisy "
+            "simulator; scored = goals; cycles = mean cycles to a goal; p McNemar: the policy "
+            "against greedy on the same episodes; paper: Riedmiller et al. 2000\n%s",
+            preset.c_str(), attack.episodes, static_cast<unsigned long long>(attack.test_set),
+            stormer::tactics::AttackBenchTable(attack_rows).c_str());
+      }
+      std::fflush(stdout);
+    }
     if (sim) {
       const stormer::sim::Params params = stormer::sim::LoadPreset(preset);
       if (!json) {

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <exception>
+#include <filesystem>
 #include <limits>
 #include <memory>
 #include <sstream>
@@ -275,6 +276,12 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
     }
   }
   double seconds_before = 0.0;
+  int64_t point_goals = 0, point_episodes = 0;  // training goals since the last curve point
+  if (!s.resume && std::filesystem::exists(s.checkpoint)) {
+    throw rl::FileError(s.checkpoint,
+                        "a checkpoint exists: pass --resume to continue it, or remove it to start "
+                        "afresh");
+  }
   if (s.resume) {
     const rl::TrainerCheckpoint ck = rl::LoadCheckpoint(s.checkpoint);
     if (ck.trainer != kCheckpointKind) {
@@ -302,6 +309,8 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
     seconds_before = in.F64();
     r.greedy_progress_rate = in.F64();
     r.transitions = in.I64();
+    point_goals = in.I64();
+    point_episodes = in.I64();
     for (auto& l : learners) l->Load(&in);
     in.ExpectEnd();
     r.curve = rl::ParseCurveCsv(rl::MetadataValue(ck.metadata, "curve"), kExtraColumns,
@@ -351,6 +360,8 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
     out.F64(elapsed());
     out.F64(r.greedy_progress_rate);
     out.I64(r.transitions);
+    out.I64(point_goals);
+    out.I64(point_episodes);
     for (const auto& l : learners) l->Save(&out);
     ck.state = out.Take();
     ck.metadata = resume_keys;
@@ -358,7 +369,6 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
     rl::SaveCheckpoint(s.checkpoint, ck);
   };
 
-  int64_t point_goals = 0, point_episodes = 0;
   double point_start = elapsed();
   std::vector<AttackEpisodeResult> round;
   while (r.episodes_done < s.episodes) {

@@ -79,3 +79,17 @@ TEST(CliTest, DemoRejectsBadFlags) {
 }
 
 }  // namespace
+
+TEST(CliTest, TacticsToolsRejectBadInput) {
+  ExpectBadInput("train-2v1 --learner sarsa", "--learner");
+  ExpectBadInput("train-2v1 --episodes 0", "--episodes");
+  ExpectBadInput("train-2v2 --threads 100000", "--threads");
+  ExpectBadInput("train-2v2 --lr nan", "--lr");
+  ExpectBadInput("train-2v1 --hidden 16,x", "--hidden");
+  ExpectBadInput("train-2v1 --task 2v2", "--task");
+  ExpectBadInput("train-2v1 --resume --checkpoint /nonexistent/x.ckpt", "/nonexistent/x.ckpt");
+  ExpectBadInput("train-ppq --task 3v3", "--task");
+  ExpectBadInput("train-ppq --situations 1", "--situations");
+  ExpectBadInput("benchmark --tactics --rcg-episodes -1", "--rcg-episodes");
+  ExpectBadInput("benchmark --tactics --nets-dir /nonexistent", "/nonexistent");
+}

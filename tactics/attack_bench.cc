@@ -1,0 +1,239 @@
+// The tactics benchmark (attack_bench.h).
+#include "tactics/attack_bench.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "librl/text.h"
+#include "libsim/rcg_writer.h"
+#include "skills/common/skill_nets.h"
+#include "tactics/attack_train.h"
+#include "tactics/ppq.h"
+
+namespace stormer::tactics {
+namespace {
+
+const char* const kLearners[] = {"iql", "optimistic", "nfq"};
+
+// A policy's nets, loaded once; the factory builds per-thread policies reading them.
+struct Candidate {
+  std::string policy;
+  std::string source;
+  std::shared_ptr<AttackNets> q;
+  std::shared_ptr<PpqNets> ppq;
+  std::shared_ptr<AttackFeatureMap> map;
+  double progress_rate = -1.0;
+  double tolerance = 0.0;
+};
+
+PolicyFactory FactoryOf(const AttackEnv& env, const Candidate& c) {
+  if (c.q) {
+    return [c]() {
+      AttackPolicies p;
+      for (int i = 0; i < kNumAttackers; ++i) {
+        p[i] = std::make_unique<QPolicy>(&c.q->agents[i], 0.0, c.tolerance);
+      }
+      return p;
+    };
+  }
+  if (c.ppq) {
+    return [env, c]() {
+      AttackPolicies p;
+      for (auto& q : p) q = std::make_unique<PpqPolicy>(env, c.ppq.get());
+      return p;
+    };
+  }
+  return [env]() {
+    AttackPolicies p;
+    for (auto& q : p) q = std::make_unique<GreedyPolicy>(env.params, env.settings, env.rules);
+    return p;
+  };
+}
+
+void WriteLogs(const AttackEnv& env, const AttackBenchSettings& s, const std::string& task,
+               const Candidate& c, std::vector<std::string>* notes) {
+  if (s.rcg_dir.empty() || s.rcg_episodes <= 0) return;
+  std::filesystem::create_directories(s.rcg_dir);
+  std::unique_ptr<AttackSkills> skills = env.LoadSkills();
+  AttackPolicies policies = FactoryOf(env, c)();
+  for (int i = 0; i < s.rcg_episodes && i < s.episodes; ++i) {
+    const std::string path =
+        s.rcg_dir + "/" + task + "-" + c.policy + "-" + std::to_string(i) + ".rcg";
+    sim::RcgSettings rs;
+    rs.team_l = "attack_" + c.policy;
+    rs.team_r = "defence";
+    rs.start_date = "202612150000";
+    sim::RcgWriter log(path, env.params, rs);
+    EpisodeHooks hooks;
+    hooks.on_cycle = [&log](const sim::WorldState& w) { log.Write(w); };
+    hooks.on_decision = [&log](const sim::WorldState& w, int attacker, int move) {
+      log.Message(w.time, "A" + std::to_string(attacker + 1) + ": " + MoveName(move));
+    };
+    const AttackEpisodeResult r = RunAttackEpisode(
+        env.params, env.settings, env.rules, skills.get(), HeldOutAttackStart(env, s.test_set, i),
+        {policies[0].get(), policies[1].get()}, false, nullptr, &hooks);
+    log.Close();
+    notes->push_back("wrote " + path + " (" + AttackOutcomeName(r.outcome) + " after " +
+                     std::to_string(r.cycles) + " cycles)");
+  }
+}
+
+}  // namespace
+
+std::string ShippedPpqNetPath(const std::string& nets_dir, const std::string& task,
+                              const std::string& preset) {
+  const std::string dir = nets_dir.empty() ? sim::DataDir() + "/nets" : nets_dir;
+  return dir + "/ppq-" + task + "-" + skills::PresetLabel(preset) + ".net";
+}
+
+std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
+                                               std::vector<std::string>* notes) {
+  std::vector<AttackBenchRow> rows;
+  for (const std::string& task : s.tasks) {
+    const AttackEnv env = MakeAttackEnv(task, s.preset, s.nets_dir);
+    auto map = std::make_shared<AttackFeatureMap>(env.params, env.settings, env.rules);
+    std::vector<Candidate> candidates;
+    candidates.push_back({"greedy", "", nullptr, nullptr, nullptr});
+    // PPQ.
+    {
+      const std::string path = ShippedPpqNetPath(s.nets_dir, task, s.preset);
+      if (std::filesystem::exists(path) || !s.allow_missing) {
+        Candidate c{"ppq", path, nullptr, std::make_shared<PpqNets>(LoadPpqNets(path, env)), map};
+        candidates.push_back(std::move(c));
+      } else {
+        notes->push_back("skipped ppq for " + task + ": no " + path);
+      }
+    }
+    // The learners.
+    std::vector<Candidate> learners;
+    for (const char* learner : kLearners) {
+      const std::string path = ShippedAttackNetPath(s.nets_dir, task, learner, s.preset);
+      if (!std::filesystem::exists(path) && s.allow_missing) {
+        notes->push_back("skipped " + std::string(learner) + " for " + task + ": no " + path);
+        continue;
+      }
+      Candidate c;
+      c.policy = learner;
+      c.source = path;
+      c.map = map;
+      c.q = std::make_shared<AttackNets>(LoadAttackNets(path, env, map.get()));
+      c.progress_rate = std::stod(c.q->file.Metadata("progress_rate", "-1"));
+      c.tolerance = std::string(learner) == "optimistic"
+                        ? std::stod(c.q->file.Metadata("tolerance", "0"))
+                        : 0.0;
+      learners.push_back(std::move(c));
+    }
+    // "learned": the learner with the best progress-set rate (ties: the first listed).
+    const Candidate* best = nullptr;
+    for (const Candidate& c : learners) {
+      if (best == nullptr || c.progress_rate > best->progress_rate) best = &c;
+    }
+    AttackEvalSettings e;
+    e.set = s.test_set;
+    e.episodes = s.episodes;
+    e.threads = s.threads;
+    std::vector<bool> greedy_goals;
+    auto add_row = [&](const Candidate& c, const AttackEvalResult& r, const std::string& name) {
+      AttackBenchRow row;
+      row.task = task;
+      row.policy = name;
+      row.source = c.source;
+      row.summary = r.summary;
+      row.lost = r.lost;
+      row.out = r.out;
+      row.timeouts = r.timeouts;
+      row.mean_passes = r.mean_passes;
+      row.seconds = r.seconds;
+      const std::vector<bool> goals = r.Goals();
+      if (name == "greedy") {
+        greedy_goals = goals;
+        row.paper_rate = PaperGreedyRate(task);
+      } else {
+        const rl::McNemarResult m = rl::McNemar(goals, greedy_goals);
+        row.p_mcnemar = m.p_value;
+        row.only_policy = static_cast<int>(m.only_a);
+        row.only_greedy = static_cast<int>(m.only_b);
+        if (name == "learned") row.paper_rate = PaperLearnedRate(task);
+      }
+      rows.push_back(row);
+    };
+    std::vector<std::pair<const Candidate*, AttackEvalResult>> learner_results;
+    for (const Candidate& c : candidates) {
+      add_row(c, EvaluateAttack(env, FactoryOf(env, c), e), c.policy);
+      WriteLogs(env, s, task, c, notes);
+    }
+    for (const Candidate& c : learners) {
+      learner_results.emplace_back(&c, EvaluateAttack(env, FactoryOf(env, c), e));
+    }
+    if (best != nullptr) {
+      for (const auto& [c, r] : learner_results) {
+        if (c == best) {
+          add_row(*c, r, "learned");
+          Candidate named = *c;
+          named.policy = "learned";
+          WriteLogs(env, s, task, named, notes);
+        }
+      }
+    }
+    for (const auto& [c, r] : learner_results) add_row(*c, r, c->policy);
+  }
+  return rows;
+}
+
+nlohmann::ordered_json AttackBenchRowJson(const AttackBenchRow& r) {
+  nlohmann::ordered_json j;
+  j["task"] = r.task;
+  j["policy"] = r.policy;
+  j["n"] = r.summary.n;
+  j["successes"] = r.summary.successes;
+  j["rate"] = r.summary.rate;
+  j["ci95"] = {r.summary.ci95.lo, r.summary.ci95.hi};
+  j["mean_cycles"] = r.summary.mean_steps;
+  j["p_mcnemar"] =
+      r.policy == "greedy" ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.p_mcnemar);
+  j["only_policy"] = r.only_policy;
+  j["only_greedy"] = r.only_greedy;
+  j["paper_rate"] =
+      r.paper_rate < 0.0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.paper_rate);
+  j["lost"] = r.lost;
+  j["out"] = r.out;
+  j["timeouts"] = r.timeouts;
+  j["mean_passes"] = r.mean_passes;
+  j["nets"] = r.source;
+  j["seconds"] = r.seconds;
+  return j;
+}
+
+std::string AttackBenchTable(const std::vector<AttackBenchRow>& rows) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-5s %-11s %6s %7s %17s %8s %10s %7s %5s %5s %5s %7s\n", "task",
+                "policy", "n", "scored", "95% CI", "cycles", "p McNemar", "paper", "lost", "out",
+                "time", "passes");
+  out += line;
+  for (const AttackBenchRow& r : rows) {
+    char p[32], paper[32];
+    if (r.policy == "greedy") {
+      std::snprintf(p, sizeof p, "%s", "-");
+    } else {
+      std::snprintf(p, sizeof p, "%.2g", r.p_mcnemar);
+    }
+    if (r.paper_rate < 0.0) {
+      std::snprintf(paper, sizeof paper, "%s", "-");
+    } else {
+      std::snprintf(paper, sizeof paper, "%.0f %%", 100.0 * r.paper_rate);
+    }
+    std::snprintf(line, sizeof line,
+                  "%-5s %-11s %6lld %6.1f%% [%5.1f, %5.1f] %8.1f %10s %7s %5d %5d %5d %7.2f\n",
+                  r.task.c_str(), r.policy.c_str(), static_cast<long long>(r.summary.n),
+                  100.0 * r.summary.rate, 100.0 * r.summary.ci95.lo, 100.0 * r.summary.ci95.hi,
+                  r.summary.mean_steps, p, paper, r.lost, r.out, r.timeouts, r.mean_passes);
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace stormer::tactics

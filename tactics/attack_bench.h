@@ -1,0 +1,68 @@
+// The tactics benchmark, the project's main job: for 2v1 and 2v2, every policy on the same fixed
+// evaluation episodes (held-out set `test_set`, seeds disjoint from training): scoring rate with
+// n and its Wilson 95 % interval, mean cycles to a goal, the exact McNemar p-value of the policy
+// against greedy (paired by episode), and the paper's figure beside ours.
+//
+// Policies (rows, in this order): greedy (METHODS.md §3.6); ppq (§6, the shipped success nets
+// data/nets/ppq-<task>-<preset>.net); learned, the best shipped learner; then one row per learner
+// (iql, optimistic, nfq: data/nets/tactic-<task>-<learner>-<preset>.net). "learned" is chosen by
+// the progress-set rate recorded in the net files (held-out set 0), never by the benchmark set,
+// and repeats that learner's row under its name.
+//
+// It also writes a few episodes per policy as .rcg logs (rcg_dir/<task>-<policy>-<i>.rcg, with a
+// message at every decision) so that the play can be watched in rcssmonitor or soccerwindow2.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "librl/eval.h"
+#include "tactics/attack_eval.h"
+
+namespace stormer::tactics {
+
+/// What to run.
+struct AttackBenchSettings {
+  std::vector<std::string> tasks = {"2v1", "2v2"};
+  std::string preset = "v19";
+  std::string nets_dir;   // "" = DataDir()/nets (the skills' and the tactics' nets)
+  uint64_t test_set = 1;  // the evaluation episodes' set (1 = the documented benchmark set)
+  int episodes = 1000;
+  int threads = 0;
+  std::string rcg_dir = "rcg";  // "" = no logs
+  int rcg_episodes = 2;         // logged episodes per policy
+  bool allow_missing = false;   // skip a policy whose nets are missing (else an error)
+};
+
+/// One row.
+struct AttackBenchRow {
+  std::string task;
+  std::string policy;
+  std::string source;          // the net file, or "" for greedy
+  rl::SuccessSummary summary;  // goals; mean_steps = mean cycles to a goal
+  int lost = 0, out = 0, timeouts = 0;
+  double mean_passes = 0.0;
+  double p_mcnemar = 1.0;    // against greedy (1 for greedy itself)
+  int only_policy = 0;       // episodes this policy scored and greedy did not
+  int only_greedy = 0;       // and the other way round
+  double paper_rate = -1.0;  // the paper's figure (-1: none)
+  double seconds = 0.0;      // wall time of the evaluation [timing]
+};
+
+/// Runs the benchmark; `notes` receives one line per skipped policy or written log.
+std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& settings,
+                                               std::vector<std::string>* notes);
+
+/// {"task", "policy", "n", "successes", "rate", "ci95", "mean_cycles", "p_mcnemar", ...}.
+nlohmann::ordered_json AttackBenchRowJson(const AttackBenchRow& row);
+
+/// The rows as an aligned text table.
+std::string AttackBenchTable(const std::vector<AttackBenchRow>& rows);
+
+/// The shipped PPQ success nets of a task.
+std::string ShippedPpqNetPath(const std::string& nets_dir, const std::string& task,
+                              const std::string& preset);
+
+}  // namespace stormer::tactics

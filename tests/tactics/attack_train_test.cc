@@ -1,0 +1,186 @@
+// Tests of the tactics trainers (tactics/attack_train.h, tactics/ppq.h) and the benchmark rows
+// (tactics/attack_bench.h): determinism for any thread count, bit-identical resume, refusing to
+// overwrite a checkpoint, and the files they write.
+#include "tactics/attack_train.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <string>
+
+#include "librl/binary_io.h"
+#include "tactics/attack_bench.h"
+#include "tactics/ppq.h"
+#include "tests/librl/temp_path.h"
+
+namespace stormer::tactics {
+namespace {
+
+AttackTrainSettings Tiny(const std::string& learner, const std::string& dir) {
+  AttackTrainSettings s;
+  s.task = "2v1";
+  s.learner = learner;
+  s.episodes = 60;
+  s.batch = 10;
+  s.eval_every = 30;
+  s.eval_episodes = 12;
+  s.nfq_every = 20;
+  s.nfq_iterations = 1;
+  s.nfq_epochs = 15;
+  s.out = dir + "/" + learner + ".net";
+  return s;
+}
+
+std::vector<rl::Net> NetsOf(const std::string& path) { return rl::LoadNetFile(path).nets; }
+
+class AttackTrainTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(AttackTrainTest, IdenticalForAnyThreadCount) {
+  const std::string dir = rl::testing::TempPath("tactics", "attack_train_threads_" + GetParam());
+  std::filesystem::create_directories(dir);
+  AttackTrainSettings one = Tiny(GetParam(), dir + "/t1");
+  std::filesystem::create_directories(dir + "/t1");
+  one.threads = 1;
+  AttackTrainSettings three = Tiny(GetParam(), dir + "/t3");
+  std::filesystem::create_directories(dir + "/t3");
+  three.threads = 3;
+  const AttackTrainResult a = TrainAttack(one);
+  const AttackTrainResult b = TrainAttack(three);
+  EXPECT_EQ(NetsOf(one.out), NetsOf(three.out));
+  EXPECT_TRUE(rl::SameCurveIgnoringTiming(a.curve, b.curve));
+  EXPECT_EQ(a.transitions, b.transitions);
+  ASSERT_EQ(a.curve.size(), 2u);
+  EXPECT_EQ(a.curve.back().updates, 60);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_P(AttackTrainTest, AStoppedRunResumesBitIdentically) {
+  const std::string dir = rl::testing::TempPath("tactics", "attack_train_resume_" + GetParam());
+  std::filesystem::create_directories(dir + "/full");
+  std::filesystem::create_directories(dir + "/cut");
+  const AttackTrainSettings full = Tiny(GetParam(), dir + "/full");
+  const AttackTrainResult straight = TrainAttack(full);
+  // Stop after the first round past 20 episodes (mid-way between curve points), then resume.
+  AttackTrainSettings cut = Tiny(GetParam(), dir + "/cut");
+  std::atomic<bool> stop{false};
+  AttackTrainCallbacks callbacks;
+  callbacks.stop = &stop;
+  stop = true;  // polled after the first round
+  const AttackTrainResult first = TrainAttack(cut, callbacks);
+  ASSERT_TRUE(first.stopped);
+  EXPECT_EQ(first.episodes_done, 10);
+  // Without --resume the checkpoint is not overwritten.
+  EXPECT_THROW(TrainAttack(cut), rl::FileError);
+  cut.resume = true;
+  const AttackTrainResult rest = TrainAttack(cut);
+  EXPECT_TRUE(rest.resumed);
+  EXPECT_FALSE(rest.stopped);
+  EXPECT_EQ(NetsOf(cut.out), NetsOf(full.out));
+  EXPECT_TRUE(rl::SameCurveIgnoringTiming(rest.curve, straight.curve));
+  // Another learner's settings are refused.
+  AttackTrainSettings other = cut;
+  other.lr = 0.5;
+  EXPECT_THROW(TrainAttack(other), std::exception);
+  std::filesystem::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Learners, AttackTrainTest, ::testing::Values("iql", "optimistic", "nfq"));
+
+TEST(AttackTrain, TheNetFileHoldsBothAgentsAndLoadsForItsTaskOnly) {
+  const std::string dir = rl::testing::TempPath("tactics", "attack_train_file");
+  std::filesystem::create_directories(dir);
+  AttackTrainSettings s = Tiny("iql", dir);
+  s.episodes = 20;
+  s.eval_every = 20;
+  TrainAttack(s);
+  const AttackEnv env = MakeAttackEnv("2v1", "v19", "");
+  const AttackFeatureMap map(env.params, env.settings, env.rules);
+  const AttackNets nets = LoadAttackNets(s.out, env, &map);
+  EXPECT_EQ(nets.agents[0].num_actions(), kNumMoves);
+  EXPECT_EQ(nets.file.Metadata("learner"), "iql");
+  const AttackEnv other = MakeAttackEnv("2v2", "v19", "");
+  const AttackFeatureMap other_map(other.params, other.settings, other.rules);
+  EXPECT_THROW(LoadAttackNets(s.out, other, &other_map), rl::FileError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AttackTrain, BadSettingsAreRefused) {
+  rl::SettingsTable<AttackTrainSettings> table = AttackTrainTable();
+  AttackTrainSettings s;
+  EXPECT_THROW(rl::FindSetting(table, "learner").set(&s, "sarsa"), rl::SettingError);
+  EXPECT_THROW(rl::FindSetting(table, "hidden").set(&s, "0"), rl::SettingError);
+  EXPECT_THROW(rl::FindSetting(table, "episodes").set(&s, "nan"), rl::SettingError);
+  EXPECT_THROW(MakeAttackEnv("3v3", "v19", ""), std::invalid_argument);
+}
+
+TEST(Ppq, TrainsLoadsAndIsIdenticalForAnyThreadCount) {
+  const std::string dir = rl::testing::TempPath("tactics", "ppq_train");
+  std::filesystem::create_directories(dir);
+  PpqTrainSettings s;
+  s.situations = 40;
+  s.epochs = 20;
+  s.eval_episodes = 8;
+  s.threads = 1;
+  s.out = dir + "/a.net";
+  const PpqTrainResult a = TrainPpq(s);
+  s.threads = 2;
+  s.out = dir + "/b.net";
+  const PpqTrainResult b = TrainPpq(s);
+  EXPECT_EQ(NetsOf(dir + "/a.net"), NetsOf(dir + "/b.net"));
+  EXPECT_EQ(a.nets.threshold, b.nets.threshold);
+  ASSERT_EQ(a.positive_rate.size(), 13u);
+  const AttackEnv env = MakeAttackEnv("2v1", "v19", "");
+  const PpqNets nets = LoadPpqNets(dir + "/a.net", env);
+  EXPECT_EQ(nets.threshold, a.nets.threshold);
+  // The policy plays held-out episodes to their ends with legal moves (the episode checks).
+  const PolicyFactory factory = [&env, &nets]() {
+    AttackPolicies p;
+    for (auto& q : p) q = std::make_unique<PpqPolicy>(env, &nets);
+    return p;
+  };
+  AttackEvalSettings e;
+  e.episodes = 10;
+  const AttackEvalResult r = EvaluateAttack(env, factory, e);
+  EXPECT_EQ(r.summary.n, 10);
+  const AttackEnv other = MakeAttackEnv("2v2", "v19", "");
+  EXPECT_THROW(LoadPpqNets(dir + "/a.net", other), rl::FileError);
+  EXPECT_THROW(LoadPpqNets(dir + "/missing.net", env), rl::FileError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AttackBench, RowsArePairedAndIdenticalForAnyThreadCount) {
+  AttackBenchSettings s;
+  s.tasks = {"2v2"};
+  s.episodes = 30;
+  s.rcg_dir = "";
+  s.allow_missing = true;  // greedy, plus whatever nets are shipped
+  s.nets_dir = rl::testing::TempPath("tactics", "attack_bench_empty_nets");
+  std::filesystem::create_directories(s.nets_dir);
+  for (const auto& entry : std::filesystem::directory_iterator(sim::DataDir() + "/nets")) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("tactic-", 0) == 0 || name.rfind("ppq-", 0) == 0) continue;
+    std::filesystem::copy_file(entry.path(), s.nets_dir + "/" + name);
+  }
+  std::vector<std::string> notes;
+  s.threads = 1;
+  const std::vector<AttackBenchRow> one = RunAttackBenchmark(s, &notes);
+  s.threads = 2;
+  const std::vector<AttackBenchRow> two = RunAttackBenchmark(s, &notes);
+  ASSERT_EQ(one.size(), 1u);  // greedy only: no tactic nets in that directory
+  EXPECT_EQ(one[0].policy, "greedy");
+  EXPECT_EQ(one[0].summary, two[0].summary);
+  const nlohmann::ordered_json j = AttackBenchRowJson(one[0]);
+  for (const char* key : {"task", "policy", "n", "successes", "rate", "ci95", "mean_cycles",
+                          "p_mcnemar", "paper_rate"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["paper_rate"], 0.10);
+  EXPECT_FALSE(notes.empty());
+  s.allow_missing = false;
+  EXPECT_THROW(RunAttackBenchmark(s, &notes), rl::FileError);
+  std::filesystem::remove_all(s.nets_dir);
+}
+
+}  // namespace
+}  // namespace stormer::tactics
