@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   bool tactics_rows = false;
   bool json = false;
   stormer::tactics::AttackBenchSettings attack;
+  std::string tasks = "2v1,2v2";
   std::string preset = "v19";
   std::string skill;
   std::string variants;
@@ -114,6 +115,11 @@ int main(int argc, char** argv) {
   app.add_option("--rcg-dir", attack.rcg_dir,
                  "--tactics: directory for the .rcg logs of a few episodes per policy ('' = none)")
       ->capture_default_str();
+  app.add_option("--tactic-nets", attack.tactic_nets_dir,
+                 "--tactics: directory of the tactic-*.net and ppq-*.net files (default: "
+                 "--nets-dir)");
+  app.add_option("--tasks", tasks, "--tactics: tasks, e.g. 2v1 (default: 2v1,2v2)")
+      ->capture_default_str();
   app.add_option("--rcg-episodes", attack.rcg_episodes, "--tactics: logged episodes per policy")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
@@ -147,6 +153,7 @@ int main(int argc, char** argv) {
     }
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     if (tactics_rows) {
+      attack.tasks = SplitList(tasks);
       attack.preset = preset;
       attack.nets_dir = bench.nets_dir;
       attack.test_set = bench.test_set;

@@ -92,6 +92,7 @@ std::string ShippedPpqNetPath(const std::string& nets_dir, const std::string& ta
 std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
                                                std::vector<std::string>* notes) {
   std::vector<AttackBenchRow> rows;
+  const std::string tactic_dir = s.tactic_nets_dir.empty() ? s.nets_dir : s.tactic_nets_dir;
   for (const std::string& task : s.tasks) {
     const AttackEnv env = MakeAttackEnv(task, s.preset, s.nets_dir);
     auto map = std::make_shared<AttackFeatureMap>(env.params, env.settings, env.rules);
@@ -99,7 +100,7 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
     candidates.push_back({"greedy", "", nullptr, nullptr, nullptr});
     // PPQ.
     {
-      const std::string path = ShippedPpqNetPath(s.nets_dir, task, s.preset);
+      const std::string path = ShippedPpqNetPath(tactic_dir, task, s.preset);
       if (std::filesystem::exists(path) || !s.allow_missing) {
         Candidate c{"ppq", path, nullptr, std::make_shared<PpqNets>(LoadPpqNets(path, env)), map};
         candidates.push_back(std::move(c));
@@ -110,7 +111,7 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
     // The learners.
     std::vector<Candidate> learners;
     for (const char* learner : kLearners) {
-      const std::string path = ShippedAttackNetPath(s.nets_dir, task, learner, s.preset);
+      const std::string path = ShippedAttackNetPath(tactic_dir, task, learner, s.preset);
       if (!std::filesystem::exists(path) && s.allow_missing) {
         notes->push_back("skipped " + std::string(learner) + " for " + task + ": no " + path);
         continue;

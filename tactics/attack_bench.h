@@ -27,8 +27,9 @@ namespace stormer::tactics {
 struct AttackBenchSettings {
   std::vector<std::string> tasks = {"2v1", "2v2"};
   std::string preset = "v19";
-  std::string nets_dir;   // "" = DataDir()/nets (the skills' and the tactics' nets)
-  uint64_t test_set = 1;  // the evaluation episodes' set (1 = the documented benchmark set)
+  std::string nets_dir;         // "" = DataDir()/nets (the skills' nets; the tactics' by default)
+  std::string tactic_nets_dir;  // the tactic-*.net and ppq-*.net files ("" = nets_dir)
+  uint64_t test_set = 1;        // the evaluation episodes' set (1 = the documented benchmark set)
   int episodes = 1000;
   int threads = 0;
   std::string rcg_dir = "rcg";  // "" = no logs

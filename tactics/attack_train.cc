@@ -153,6 +153,10 @@ rl::SettingsTable<S> AttackTrainTable() {
   t.push_back(rl::NumberSetting<S, int>("nfq_epochs", "--nfq-epochs",
                                         "nfq: Rprop epochs per iteration", kAll, &S::nfq_epochs, 1,
                                         100000));
+  t.push_back(rl::SwitchSetting<S>("nfq_reinit", "--nfq-reinit",
+                                   "nfq: fresh nets per iteration (1) or warm start (0)", kAll,
+                                   &S::nfq_reinit));
+  t.back().is_switch = false;  // takes a value: 0 or 1
   t.push_back(rl::NumberSetting<S, int>("eval_every", "--eval-every",
                                         "episodes between learning-curve points", kAll,
                                         &S::eval_every, 1, 100000000));
@@ -266,6 +270,7 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
   nfq_settings.epochs = s.nfq_epochs;
   nfq_settings.hidden = hidden;
   nfq_settings.init_range = s.init_range;
+  nfq_settings.reinit = s.nfq_reinit;
   std::vector<std::unique_ptr<rl::NfqLearner>> learners;
   for (int i = 0; i < kNumAttackers; ++i) {
     rl::Rng init(rl::DeriveSeed(s.seed, static_cast<uint64_t>(i), kInitStream));
