@@ -75,7 +75,11 @@ rl::NetFile MakeNetFile(const S& s, const AttackEnv& env, const AttackFeatureMap
   f.metadata.emplace_back("episodes_done", std::to_string(r.episodes_done));
   f.metadata.emplace_back("status", status);
   if (!r.curve.empty()) {
-    f.metadata.emplace_back("progress_rate", rl::ExactText(r.curve.back().progress.rate));
+    const bool best = s.keep_best && r.best_rate >= 0.0;
+    f.metadata.emplace_back("progress_rate",
+                            rl::ExactText(best ? r.best_rate : r.curve.back().progress.rate));
+    f.metadata.emplace_back("nets_from_episodes",
+                            std::to_string(best ? r.best_episodes : r.episodes_done));
   }
   return f;
 }
@@ -170,6 +174,10 @@ rl::SettingsTable<S> AttackTrainTable() {
                                  &S::curve_svg));
   t.push_back(rl::TextSetting<S>("checkpoint", "--checkpoint", "checkpoint file", kShownCommand,
                                  &S::checkpoint));
+  t.push_back(rl::SwitchSetting<S>("keep_best", "--keep-best",
+                                   "write the best curve point's nets (1) or the last (0)", kAll,
+                                   &S::keep_best));
+  t.back().is_switch = false;  // takes a value: 0 or 1
   t.push_back(rl::SwitchSetting<S>("resume", "--resume", "continue from the checkpoint",
                                    rl::kSettingShown, &S::resume));
   return t;
@@ -266,6 +274,7 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
   AttackTrainResult r;
   r.settings = s;
   std::array<rl::QNets, kNumAttackers> nets;
+  std::vector<rl::Net> best_nets;  // keep_best: both agents' nets of the best curve point
   rl::NfqSettings nfq_settings;
   nfq_settings.epochs = s.nfq_epochs;
   nfq_settings.hidden = hidden;
@@ -297,8 +306,21 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
     if (ck.params_hash != params_hash || ck.settings_hash != settings_hash) {
       throw rl::FileError(s.checkpoint, "written under other physics or settings");
     }
-    if (static_cast<int>(ck.nets.size()) != kNumMoves * kNumAttackers) {
+    const size_t per_run = static_cast<size_t>(kNumMoves * kNumAttackers);
+    if (ck.nets.size() != per_run && ck.nets.size() != 2 * per_run) {
       throw rl::FileError(s.checkpoint, "holds the wrong number of nets");
+    }
+    // The current nets, then (keep_best, after the first curve point) the best point's.
+    if (ck.nets.size() == 2 * per_run) {
+      best_nets.assign(ck.nets.begin() + static_cast<std::ptrdiff_t>(per_run), ck.nets.end());
+      for (int i = 0; i < kNumAttackers; ++i) {
+        try {
+          rl::QNets check(&map, std::vector<rl::Net>(best_nets.begin() + i * kNumMoves,
+                                                     best_nets.begin() + (i + 1) * kNumMoves));
+        } catch (const std::invalid_argument& e) {
+          throw rl::FileError(s.checkpoint, e.what());
+        }
+      }
     }
     for (int i = 0; i < kNumAttackers; ++i) {
       std::vector<rl::Net> agent(ck.nets.begin() + i * kNumMoves,
@@ -314,6 +336,8 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
     seconds_before = in.F64();
     r.greedy_progress_rate = in.F64();
     r.transitions = in.I64();
+    r.best_episodes = in.I64();
+    r.best_rate = in.F64();
     point_goals = in.I64();
     point_episodes = in.I64();
     for (auto& l : learners) l->Load(&in);
@@ -360,11 +384,14 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
     for (const rl::QNets& q : nets) {
       for (const rl::Net& n : q.nets()) ck.nets.push_back(n);
     }
+    for (const rl::Net& n : best_nets) ck.nets.push_back(n);
     rl::ByteWriter out;
     out.I64(r.episodes_done);
     out.F64(elapsed());
     out.F64(r.greedy_progress_rate);
     out.I64(r.transitions);
+    out.I64(r.best_episodes);
+    out.F64(r.best_rate);
     out.I64(point_goals);
     out.I64(point_episodes);
     for (const auto& l : learners) l->Save(&out);
@@ -447,6 +474,14 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
       cp.seconds = elapsed();
       cp.cycle_seconds = cp.seconds - point_start;
       r.curve.push_back(cp);
+      if (s.keep_best && cp.progress.rate > r.best_rate) {
+        r.best_rate = cp.progress.rate;
+        r.best_episodes = r.episodes_done;
+        best_nets.clear();
+        for (const rl::QNets& q : nets) {
+          for (const rl::Net& n : q.nets()) best_nets.push_back(n);
+        }
+      }
       point_goals = point_episodes = 0;
       point_start = cp.seconds;
       save_checkpoint();
@@ -460,7 +495,14 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
   }
   r.wall_seconds = elapsed();
   const std::string status = r.stopped ? "interrupted" : "done";
-  rl::SaveNetFile(s.out, MakeNetFile(s, env, map, nets, r, status));
+  std::array<rl::QNets, kNumAttackers> written = nets;
+  if (s.keep_best && !best_nets.empty()) {
+    for (int i = 0; i < kNumAttackers; ++i) {
+      written[i] = rl::QNets(&map, std::vector<rl::Net>(best_nets.begin() + i * kNumMoves,
+                                                        best_nets.begin() + (i + 1) * kNumMoves));
+    }
+  }
+  rl::SaveNetFile(s.out, MakeNetFile(s, env, map, written, r, status));
   WriteCurves(s, r);
   return r;
 }

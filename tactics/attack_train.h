@@ -19,6 +19,10 @@
 // progress set (held-out set 0, eval_episodes episodes): a learning-curve point, a checkpoint,
 // and a progress report.
 //
+// Online Q-learning is noisy from point to point; with keep_best (the default) the net file holds
+// the nets of the curve point with the best progress-set rate (earliest on ties), a selection on
+// the progress set only, never on the benchmark set.
+//
 // Output: one net file with both agents' nets (agent 0's 23, then agent 1's), the curve as CSV
 // and SVG (with greedy's progress-set rate and the paper's rate as reference lines), and the
 // checkpoint.
@@ -65,6 +69,7 @@ struct AttackTrainSettings {
   std::string curve_csv;      // "" = out with .csv
   std::string curve_svg;      // "" = out with .svg
   std::string checkpoint;     // "" = out with .ckpt
+  bool keep_best = true;      // write the nets of the best curve point (progress set)
   bool resume = false;        // continue from the checkpoint
 };
 
@@ -96,6 +101,8 @@ struct AttackTrainResult {
   int64_t transitions = 0;            // SMDP transitions learned from (both agents)
   double wall_seconds = 0.0;          // across resumes
   double greedy_progress_rate = 0.0;  // greedy on the progress set
+  int64_t best_episodes = 0;          // keep_best: the curve point whose nets were written
+  double best_rate = -1.0;            // and its progress-set rate
   std::vector<rl::CurvePoint> curve;
 };
 

@@ -78,6 +78,30 @@ TEST_P(AttackTrainTest, AStoppedRunResumesBitIdentically) {
   EXPECT_FALSE(rest.stopped);
   EXPECT_EQ(NetsOf(cut.out), NetsOf(full.out));
   EXPECT_TRUE(rl::SameCurveIgnoringTiming(rest.curve, straight.curve));
+  // Stopped right after the first curve point (the best nets so far ride in the checkpoint).
+  std::filesystem::remove_all(dir + "/cut");
+  std::filesystem::create_directories(dir + "/cut");
+  cut.resume = false;
+  stop = false;
+  callbacks.progress = [&stop](const rl::CurvePoint&) { stop = true; };
+  const AttackTrainResult at_point = TrainAttack(cut, callbacks);
+  ASSERT_TRUE(at_point.stopped);
+  EXPECT_EQ(at_point.episodes_done, 30);
+  cut.resume = true;
+  TrainAttack(cut);
+  EXPECT_EQ(NetsOf(cut.out), NetsOf(full.out));
+  // keep_best: the file holds the best point's nets and says which.
+  const rl::NetFile file = rl::LoadNetFile(full.out);
+  double best = -1.0;
+  int64_t best_episodes = 0;
+  for (const rl::CurvePoint& p : straight.curve) {
+    if (p.progress.rate > best) {
+      best = p.progress.rate;
+      best_episodes = p.updates;
+    }
+  }
+  EXPECT_EQ(file.Metadata("nets_from_episodes"), std::to_string(best_episodes));
+  EXPECT_EQ(std::stod(file.Metadata("progress_rate")), best);
   // Another learner's settings are refused.
   AttackTrainSettings other = cut;
   other.lr = 0.5;
