@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 
+#include "librl/settings_table.h"
 #include "librl/text.h"
 #include "libsim/rcg_writer.h"
 #include "skills/common/skill_nets.h"
@@ -121,10 +122,16 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
       c.source = path;
       c.map = map;
       c.q = std::make_shared<AttackNets>(LoadAttackNets(path, env, map.get()));
-      c.progress_rate = std::stod(c.q->file.Metadata("progress_rate", "-1"));
-      c.tolerance = std::string(learner) == "optimistic"
-                        ? std::stod(c.q->file.Metadata("tolerance", "0"))
-                        : 0.0;
+      try {
+        c.progress_rate =
+            rl::ParseSettingNumber<double>(c.q->file.Metadata("progress_rate", "-1"), -1.0, 1.0);
+        c.tolerance =
+            std::string(learner) == "optimistic"
+                ? rl::ParseSettingNumber<double>(c.q->file.Metadata("tolerance", "0"), 0.0, 1.0)
+                : 0.0;
+      } catch (const rl::SettingError& err) {
+        throw rl::FileError(path, std::string("metadata: ") + err.what());
+      }
       learners.push_back(std::move(c));
     }
     // "learned": the learner with the best progress-set rate (ties: the first listed).

@@ -91,19 +91,4 @@ AttackEvalResult EvaluateAttack(const AttackEnv& env, const PolicyFactory& facto
   return out;
 }
 
-AttackEvalResult EvaluateAttackSerial(const AttackEnv& env, AttackSkills* skills,
-                                      const std::array<AttackPolicy*, kNumAttackers>& policies,
-                                      const AttackEvalSettings& eval) {
-  const auto t0 = std::chrono::steady_clock::now();
-  AttackEvalResult out;
-  for (int i = 0; i < eval.episodes; ++i) {
-    out.episodes.push_back(Record(RunAttackEpisode(
-        env.params, env.settings, env.rules, skills,
-        HeldOutAttackStart(env, eval.set, eval.first + i), policies, false, nullptr)));
-  }
-  Summarise(&out);
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return out;
-}
-
 }  // namespace stormer::tactics

@@ -77,9 +77,4 @@ struct AttackEvalSettings {
 AttackEvalResult EvaluateAttack(const AttackEnv& env, const PolicyFactory& factory,
                                 const AttackEvalSettings& eval);
 
-/// The same from a caller's skills, on one thread (for trainers that already hold skills).
-AttackEvalResult EvaluateAttackSerial(const AttackEnv& env, AttackSkills* skills,
-                                      const std::array<AttackPolicy*, kNumAttackers>& policies,
-                                      const AttackEvalSettings& eval);
-
 }  // namespace stormer::tactics
