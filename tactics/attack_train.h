@@ -59,10 +59,10 @@ struct AttackTrainSettings {
   double tolerance = 0.005;   // optimistic: coordination tie-break
   std::string hidden = "16";  // hidden layer sizes, comma-separated
   double init_range = 0.1;    // initial weights uniform in [-this, this]
-  int nfq_every = 1000;       // nfq: episodes between fits
-  int nfq_iterations = 2;     // nfq: iterations per fit
-  int nfq_epochs = 300;       // nfq: Rprop epochs per iteration
-  bool nfq_reinit = true;     // nfq: fresh nets per iteration (else warm start)
+  int nfq_every = 500;        // nfq: episodes between fits
+  int nfq_iterations = 1;     // nfq: iterations per fit
+  int nfq_epochs = 30;        // nfq: Rprop epochs per iteration
+  bool nfq_reinit = false;    // nfq: fresh nets per iteration (else warm start)
   int eval_every = 2000;      // episodes between learning-curve points
   int eval_episodes = 200;    // progress-set episodes per point
   std::string out;            // net file ("" = tactic-<task>-<learner>-seed<N>.net)
