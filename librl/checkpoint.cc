@@ -1,6 +1,9 @@
 // Implementation of trainer checkpoint files (see checkpoint.h).
 #include "librl/checkpoint.h"
 
+#include <filesystem>
+#include <system_error>
+
 #include "librl/binary_io.h"
 #include "librl/net_file.h"
 
@@ -51,6 +54,15 @@ void SaveCheckpoint(const std::string& path, const TrainerCheckpoint& checkpoint
 
 TrainerCheckpoint LoadCheckpoint(const std::string& path) {
   return DecodeCheckpoint(ReadFileBytes(path), path);
+}
+
+void RefuseExistingCheckpoint(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::symlink_status(path, ec);
+  if (ec || !std::filesystem::exists(status)) return;
+  throw FileError(path,
+                  "a checkpoint of an earlier run is there; pass --resume to continue that run, "
+                  "or remove the file to start afresh");
 }
 
 void CheckCheckpointCompatible(const TrainerCheckpoint& checkpoint, std::string_view trainer,

@@ -63,6 +63,11 @@ TrainerCheckpoint LoadTrainerCheckpoint(Trainer* trainer, const std::string& pat
   return checkpoint;
 }
 
+// A fresh (not resumed) run must not overwrite the checkpoint of an earlier one, which may be
+// all that is left of hours of training: throws FileError(path, "... pass --resume ... or remove
+// the file ...") if anything exists at *path* (a file, a directory, a dangling link).
+void RefuseExistingCheckpoint(const std::string& path);
+
 // Throws FileError(checkpoint.source, ...) unless the checkpoint was written by trainer kind
 // *trainer* with settings hash *settings_hash* and holds nets of the same topology as *nets*.
 void CheckCheckpointCompatible(const TrainerCheckpoint& checkpoint, std::string_view trainer,

@@ -4,6 +4,9 @@
 // and the curve), a progress report and a poll of the stop flag (Ctrl-C); at the end (or on a
 // stop) the net file, the curve CSV and the curve SVG, all written atomically.
 //
+// A fresh run refuses to start when its checkpoint file exists (rl::RefuseExistingCheckpoint):
+// it would overwrite an earlier run's state; resume it or remove the file.
+//
 // Resuming loads the checkpoint, refuses one of another kind, other physics (params hash) or
 // other settings (the caller's check, normally rl::CheckSettingsMatch over its settings table),
 // restores the trainer and the curve, and continues: training randomness depends only on
@@ -123,8 +126,8 @@ class TrainingRunError : public std::runtime_error {
 // set; `net_file` builds the net file from the nets to write, the curve, the curve point of the
 // cycle those nets come from (the last, or the best with keep_best) and whether the run
 // completed.
-// Throws FileError (unreadable or corrupt checkpoint, unwritable output), TrainingRunError or
-// what check_resume throws.
+// Throws FileError (unreadable or corrupt checkpoint, an existing checkpoint on a fresh run,
+// unwritable output), TrainingRunError or what check_resume throws.
 template <typename Trainer>
 TrainingRunResult RunTraining(
     Trainer* trainer, const TrainingRunSpec& spec,
@@ -139,6 +142,7 @@ TrainingRunResult RunTraining(
   int best_cycle = 0;
   double best_rate = -1.0;
   std::vector<Net> best_nets;
+  if (!spec.resume) RefuseExistingCheckpoint(spec.checkpoint);
   if (spec.resume) {
     const TrainerCheckpoint ckpt = LoadCheckpoint(spec.checkpoint);
     const std::string& file = spec.checkpoint;

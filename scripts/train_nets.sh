@@ -11,6 +11,9 @@ out=${1:-$root/data/nets}
 bin=$root/build/bin
 threads=${THREADS:-1}
 mkdir -p "$out"
+# Every run below starts afresh, and a fresh run refuses to overwrite a checkpoint (left behind by
+# an interrupted earlier call of this script).
+rm -f "$out"/*.ckpt
 for preset in v19 paper; do
   for class in 1.0 2.0 2.5 3.0; do
     [ "$preset" = paper ] && [ "$class" = 3.0 ] && continue  # ball_speed_max 2.7

@@ -245,6 +245,8 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
                               const AttackTrainCallbacks& callbacks) {
   const auto t_start = std::chrono::steady_clock::now();
   const S s = ResolveAttackTrainSettings(settings);
+  // A fresh run would overwrite an earlier run's checkpoint: refused before any work.
+  if (!s.resume) rl::RefuseExistingCheckpoint(s.checkpoint);
   const rl::SettingsTable<S> table = AttackTrainTable();
   const AttackEnv env = MakeAttackEnv(s.task, s.preset, s.nets_dir);
   const AttackFeatureMap map(env.params, env.settings, env.rules);

@@ -99,7 +99,8 @@ struct AttackTrainResult {
 };
 
 /// Runs (or resumes) the training; throws std::invalid_argument / rl::SettingError for bad
-/// settings, rl::FileError for unusable files.
+/// settings, rl::FileError for unusable files (and, on a fresh run, for an existing checkpoint,
+/// which it will not overwrite).
 AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
                               const AttackTrainCallbacks& callbacks = {});
 

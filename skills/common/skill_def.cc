@@ -192,6 +192,11 @@ std::vector<TrainBenchRow> RunTrainBenchmark(
     s.cycles = settings.max_cycles;
     const std::string task = "train-" + def.task(variant);
     s.out = scratch.File(SkillNetName(def.task(variant), settings.preset));
+    // Every run here is fresh: an earlier benchmark's checkpoint in a given scratch directory
+    // is the benchmark's own leftover, not a run to protect.
+    s.checkpoint = s.out + ".ckpt";
+    std::error_code ec;
+    std::filesystem::remove(s.checkpoint, ec);
     std::atomic<bool> stop{false};
     rl::CurvePoint last;
     rl::TrainingCallbacks callbacks;

@@ -24,6 +24,7 @@
 #include <utility>
 #include <vector>
 
+#include "librl/checkpoint.h"
 #include "librl/eval.h"
 #include "librl/fit.h"
 #include "librl/fitted_value_iteration.h"
@@ -169,8 +170,9 @@ void WarmStartNets(const M& mdp, const MovePolicy<typename M::State>& teacher, i
 /// also pass the move's secondary test (info.secondary_name). `train_mdp` (optional) is the MDP
 /// the trainer learns on when it differs from the evaluated one (e.g. a curriculum of start
 /// states; same features). `warm_policy` (a policy acting on train_mdp states; needed when
-/// s.warm_start_episodes > 0) is the teacher of the warm start (WarmStartNets). Throws what
-/// rl::RunTraining throws and rl::SettingError for a checkpoint of other settings.
+/// s.warm_start_episodes > 0) is the teacher of the warm start (WarmStartNets). A fresh run
+/// (s.resume false) whose checkpoint exists is refused with rl::FileError before any work.
+/// Throws what rl::RunTraining throws and rl::SettingError for a checkpoint of other settings.
 template <MoveMdp M>
 SkillTrainResult TrainMove(const M& mdp, const SkillTrainSettings& s,
                            const rl::SettingsTable<SkillTrainSettings>& table,
@@ -178,6 +180,8 @@ SkillTrainResult TrainMove(const M& mdp, const SkillTrainSettings& s,
                            const std::function<bool(const typename M::State&)>& secondary = {},
                            const M* train_mdp = nullptr,
                            const MovePolicy<typename M::State>* warm_policy = nullptr) {
+  // Refused before any work (the warm start, the held-out starts) rather than in RunTraining.
+  if (!s.resume) rl::RefuseExistingCheckpoint(s.checkpoint);
   const M& trained = train_mdp != nullptr ? *train_mdp : mdp;
   if (s.threads > 0) omp_set_num_threads(s.threads);
   const uint64_t params_hash = sim::ParamsHash(mdp.params());

@@ -1,4 +1,5 @@
-// Tests of librl/checkpoint.cc: round trip, every corruption case, and the compatibility check.
+// Tests of librl/checkpoint.cc: round trip, every corruption case, the compatibility check, and
+// the refusal of a fresh run to overwrite an existing checkpoint.
 #include "librl/checkpoint.h"
 
 #include <gtest/gtest.h>
@@ -85,6 +86,33 @@ TEST(Checkpoint, CompatibilityCheck) {
   EXPECT_THROW(CheckCheckpointCompatible(c, "rtdp", 123, fewer), FileError);
   std::vector<Net> other{c.nets[0], Net::Mlp(2, {4}, 1, Activation::kTanh, Activation::kLogistic)};
   EXPECT_THROW(CheckCheckpointCompatible(c, "rtdp", 123, other), FileError);
+}
+
+TEST(Checkpoint, AnExistingCheckpointIsRefusedNamingTheFileAndTheWayOut) {
+  const std::string path = TempPath("earlier.ckpt");
+  std::filesystem::remove_all(path);
+  EXPECT_NO_THROW(RefuseExistingCheckpoint(path));  // nothing there: a fresh run may start
+  SaveCheckpoint(path, Sample());
+  try {
+    RefuseExistingCheckpoint(path);
+    FAIL() << "existing checkpoint accepted";
+  } catch (const FileError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
+    EXPECT_NE(what.find("--resume"), std::string::npos) << what;
+    EXPECT_NE(what.find("remove"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+  // The file is untouched.
+  EXPECT_EQ(LoadCheckpoint(path).state, Sample().state);
+  std::filesystem::remove(path);
+  // Whatever sits at the path counts: an empty file, a directory.
+  std::ofstream(path).close();
+  EXPECT_THROW(RefuseExistingCheckpoint(path), FileError);
+  std::filesystem::remove(path);
+  std::filesystem::create_directory(path);
+  EXPECT_THROW(RefuseExistingCheckpoint(path), FileError);
+  std::filesystem::remove(path);
 }
 
 }  // namespace

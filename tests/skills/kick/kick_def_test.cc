@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "librl/checkpoint.h"
 #include "librl/net_file.h"
 #include "libsim/params.h"
 #include "skills/common/move_policy.h"
@@ -191,6 +192,32 @@ TEST_F(KickDefTest, CheckpointOfOtherSettingsIsRefusedNamingTheFile) {
   paper.preset = "paper";
   paper.resume = true;
   EXPECT_THROW(TrainSkill(KickSkillDef(), paper), rl::TrainingRunError);
+}
+
+TEST_F(KickDefTest, FreshRunRefusesToOverwriteACheckpointBeforeAnyTraining) {
+  const SkillTrainResult first = TrainSkill(KickSkillDef(), Tiny("a", 1));
+  const std::string checkpoint = first.settings.checkpoint;
+  const rl::NetFile net = rl::LoadNetFile(first.settings.out);
+  const rl::TrainerCheckpoint ckpt = rl::LoadCheckpoint(checkpoint);
+  int cycles_run = 0;
+  rl::TrainingCallbacks callbacks;
+  callbacks.progress = [&cycles_run](const rl::CurvePoint&) { ++cycles_run; };
+  SkillTrainSettings again = Tiny("a", 2);
+  again.seed = 2;  // another run altogether: it must not replace the first one's files
+  try {
+    TrainSkill(KickSkillDef(), again, callbacks);
+    ADD_FAILURE() << "a fresh run overwrote " << checkpoint;
+  } catch (const rl::FileError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(checkpoint + ": ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--resume"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(cycles_run, 0);
+  // Both files are exactly as the first run left them.
+  EXPECT_EQ(rl::EncodeNetFile(rl::LoadNetFile(first.settings.out)), rl::EncodeNetFile(net));
+  EXPECT_EQ(rl::EncodeCheckpoint(rl::LoadCheckpoint(checkpoint)), rl::EncodeCheckpoint(ckpt));
+  // Removing the checkpoint (or resuming it) is the way on.
+  fs::remove(checkpoint);
+  EXPECT_EQ(TrainSkill(KickSkillDef(), again).run.cycles_done, 2);
 }
 
 TEST_F(KickDefTest, EncodingReachesTheMdp) {
