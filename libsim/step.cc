@@ -206,6 +206,13 @@ void IntakeMove(const Params& p, WorldState* s, int i, double x, double y) {
   const bool goalie_move = s->referee.holder == i && pl.goalie_moves < p.goalie_max_moves &&
                            (s->mode == PlayMode::kFreeKickL || s->mode == PlayMode::kFreeKickR);
   if (!free_move && !goalie_move) return;
+  // rcssserver moves a player wherever the numbers say (its parser reads no NaN). Here a
+  // non-finite target is no move at all and a finite one is clamped onto the pitch and its
+  // margin, the area the referee's clearing keeps players in: a target such as 1e308 would put
+  // the player where his distances overflow to infinity and his separations to NaN.
+  if (!std::isfinite(x) || !std::isfinite(y)) return;
+  x = Clamp(x, -(kPitchHalfLength + kPitchMargin), kPitchHalfLength + kPitchMargin);
+  y = Clamp(y, -(kPitchHalfWidth + kPitchMargin), kPitchHalfWidth + kPitchMargin);
   pl.counts.move++;
   // A right-team client's coordinates are mirrored.
   pl.pos = pl.side == Side::kLeft ? Vec2{x, y} : Vec2{-x, -y};

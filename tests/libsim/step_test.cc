@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <new>
 #include <vector>
 
@@ -286,6 +287,44 @@ TEST(StepTest, GoalLineOutsideGoalGivesGoalKick) {
   ExpectVec(s.players[0].pos, 39.7641, 15.2382, 1e-4);
   StepOne(p, &s, Command::None(), ref);
   ExpectVec(s.players[0].pos, 35.7, 15.2382, 1e-4);
+}
+
+// Found by the soak run (libsim/soak.h): a move to NaN put NaN into the world, and one to
+// 1e308 put the player where distances overflow. A non-finite target is no move; a finite one
+// is clamped onto the pitch and its margin (mirrored for the right team as usual).
+TEST(StepTest, MoveIgnoresNonFiniteTargetsAndClampsOthersToTheMargin) {
+  const Params p = Quiet();
+  WorldState s = OnePlayer(p, {-10, 0}, 0, {0, 0}, {0, 0});
+  s.AddPlayer(p, Side::kRight, 1, {10, 0}, kPi);
+  s.mode = PlayMode::kBeforeKickOff;
+  auto step = [&](const Command& left, const Command& right) {
+    const Command c[2] = {left, right};
+    Step(p, &s, std::span<const Command>(c, 2), kExact);
+  };
+  const double nan = std::nan("");
+  const double inf = std::numeric_limits<double>::infinity();
+  step(Command::Move(nan, 3.0), Command::Move(4.0, inf));
+  ExpectVec(s.players[0].pos, -10, 0, 0.0);
+  ExpectVec(s.players[1].pos, 10, 0, 0.0);
+  EXPECT_EQ(s.players[0].counts.move, 0);
+  EXPECT_EQ(s.players[1].counts.move, 0);
+  step(Command::Move(1e308, -1e308), Command::Move(-1e300, 2.0));
+  ExpectVec(s.players[0].pos, 57.5, -39, 0.0);
+  ExpectVec(s.players[1].pos, 57.5, -2, 0.0);  // right team: (-x, -y)
+  EXPECT_EQ(s.players[0].counts.move, 1);
+  step(Command::Move(-20.25, 7.5), Command::Move(-30, 1));  // legal targets: exact
+  ExpectVec(s.players[0].pos, -20.25, 7.5, 0.0);
+  ExpectVec(s.players[1].pos, 30, -1, 0.0);
+  // A goalie moving with the ball in his free kick: clamped the same way.
+  WorldState g = OnePlayer(p, {-50, 0}, 0, {-49.615, 0}, {0, 0});
+  g.players[0].goalie = true;
+  g.mode = PlayMode::kFreeKickL;
+  g.referee.holder = 0;
+  StepOne(p, &g, Command::Move(-1e10, nan));
+  ExpectVec(g.players[0].pos, -50, 0, 0.0);
+  StepOne(p, &g, Command::Move(-1e10, 0));
+  ExpectVec(g.players[0].pos, -57.5, 0, 0.0);
+  EXPECT_EQ(g.players[0].goalie_moves, 1);
 }
 
 TEST(StepTest, FailedKickBlocksDashAndSetsFault) {
