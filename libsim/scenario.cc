@@ -39,6 +39,28 @@ WorldState Make2v2World(const Params& params, uint64_t seed) {
   }
 }
 
+WorldState Make11v11World(const Params& params, uint64_t seed) {
+  // The left team's formation (x < 0); the right team's is its mirror image.
+  static constexpr Vec2 kFormation[11] = {
+      {-50.0, 0.0},  {-36.0, -20.0}, {-38.0, -7.0}, {-38.0, 7.0},  {-36.0, 20.0}, {-20.0, -22.0},
+      {-22.0, -7.0}, {-22.0, 7.0},   {-20.0, 22.0}, {-8.0, -10.0}, {-8.0, 10.0}};
+  Rng draw(seed, 0xB11);
+  WorldState s = MakeWorld(params, seed);
+  s.mode = PlayMode::kBeforeKickOff;
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    const double sx = side == Side::kLeft ? 1.0 : -1.0;
+    for (int k = 0; k < 11; ++k) {
+      const Vec2 jitter{draw.Uniform(-2.0, 2.0), draw.Uniform(-2.0, 2.0)};
+      const Vec2 pos = (kFormation[k] + jitter) * sx;
+      const int i = s.AddPlayer(params, side, k + 1, pos, side == Side::kLeft ? 0.0 : kPi);
+      s.players[i].goalie = k == 0;
+    }
+  }
+  s.referee.prev_ball_pos = s.ball.pos;
+  s.referee.stuck_ref = s.ball.pos;
+  return s;
+}
+
 Command ChaseBallCommand(const Params& params, const WorldState& s, int i) {
   const Player& pl = s.players[i];
   const Vec2 to_ball = s.ball.pos - pl.pos;

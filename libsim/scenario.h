@@ -18,6 +18,13 @@ WorldState Make1v0World(const Params& params, uint64_t seed);
 /// drawn from the seed (attacker 1 has the ball 0.6 m in front of him).
 WorldState Make2v2World(const Params& params, uint64_t seed);
 
+/// Two full teams for long games (soak runs, benchmarks): each a goalie (unum 1, goalie set) in
+/// front of its goal and a 4-4-2 of field players in its own half, facing the other goal,
+/// every position jittered by up to 2 m from the seed; the ball at rest on the centre spot; mode
+/// before_kick_off (players may move; the caller starts play, e.g. with kick_off_l). Left
+/// players are indices 0..10, right ones 11..21.
+WorldState Make11v11World(const Params& params, uint64_t seed);
+
 /// A simple scripted player for demos: kick towards the opponent goal when the ball is
 /// kickable, else turn towards the ball (more than 10 degrees off) or dash at it.
 Command ChaseBallCommand(const Params& params, const WorldState& state, int player);

@@ -120,6 +120,30 @@ TEST(ScenarioTest, Make2v2WorldHasNoInitialOverlaps) {
   EXPECT_EQ(bad, 0) << bad << " of 2000 seeds start with overlapping players";
 }
 
+TEST(ScenarioTest, Make11v11WorldHasTwoFullTeamsInTheirHalves) {
+  const Params p;
+  const WorldState s = Make11v11World(p, 3);
+  ASSERT_EQ(s.num_players, 22);
+  EXPECT_EQ(s.mode, PlayMode::kBeforeKickOff);
+  EXPECT_EQ(s.ball.pos.x, 0.0);
+  EXPECT_EQ(s.ball.pos.y, 0.0);
+  for (int i = 0; i < 22; ++i) {
+    const Player& pl = s.players[i];
+    const bool left = i < 11;
+    EXPECT_EQ(pl.side, left ? Side::kLeft : Side::kRight) << i;
+    EXPECT_EQ(pl.unum, i % 11 + 1) << i;
+    EXPECT_EQ(pl.goalie, i % 11 == 0) << i;
+    EXPECT_LT(left ? pl.pos.x : -pl.pos.x, 0.0) << i;  // own half
+    EXPECT_LT(std::fabs(pl.pos.y), kPitchHalfWidth) << i;
+    EXPECT_GT(pl.pos.R(), kCentreCircleRadius) << i;
+    for (int j = i + 1; j < 22; ++j) EXPECT_GT((pl.pos - s.players[j].pos).R(), 1.0) << i << j;
+  }
+  EXPECT_GT(s.players[0].pos.x, -kPitchHalfLength);
+  EXPECT_LT(s.players[0].pos.x, -kPitchHalfLength + 5.0);
+  EXPECT_TRUE(Make11v11World(p, 3) == s);
+  EXPECT_FALSE(Make11v11World(p, 4) == s);
+}
+
 TEST(ScenarioTest, ChaseBallKicksTowardsTheOpponentGoalWhenKickable) {
   const Params p;
   WorldState s = MakeWorld(p, 1);
