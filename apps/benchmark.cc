@@ -7,6 +7,10 @@
 // - `--train NAME|all` times learning: per variant, seconds from a fresh net to the move's target
 //   rate (or --target) on the held-out progress set, under --preset.
 // - `--decide NAME|all` times the learned skills' decisions per second on one core.
+// - `--soak` plays long refereed 2v2 and 11v11 games under random legal and illegal commands
+//   for --cycles cycles, checking the simulator's invariants every cycle (libsim/soak.h); prints
+//   cycles, cycles per second, violations (the first few described on stderr) and resident
+//   memory growth; exit 1 if any invariant was violated.
 // With --json it prints one JSON array of rows (sim rows first, then skill rows, then training).
 // Exit codes: 0 ok, 2 bad input (flags, preset, a missing or mismatched net file), 1 other.
 #include <omp.h>
@@ -22,6 +26,7 @@
 #include "apps/cli.h"
 #include "libsim/bench/sim_bench.h"
 #include "libsim/params.h"
+#include "libsim/soak.h"
 #include "skills/skill_table.h"
 
 namespace {
@@ -112,8 +117,18 @@ int main(int argc, char** argv) {
   app.add_option("--nets-dir", bench.nets_dir, "--skill: net directory (default data/nets)");
   app.add_flag("--allow-missing", bench.allow_missing,
                "--skill: skip the learned row of a missing net instead of failing");
+  // --soak: the simulator's invariants over long random games (libsim/soak.h).
+  bool soak = false;
+  stormer::sim::SoakSettings soak_settings;
+  app.add_flag("--soak", soak, "check the simulator's invariants over long random games");
+  app.add_option("--cycles", soak_settings.cycles, "--soak: cycles to simulate")
+      ->check(CLI::Range(int64_t{1}, int64_t{1} << 50))
+      ->capture_default_str();
+  app.add_option("--soak-seed", soak_settings.seed, "--soak: seed of worlds, commands and noise")
+      ->check(CLI::Range(uint64_t{0}, uint64_t{1} << 62))
+      ->capture_default_str();
   if (const int code = apps::ParseOrExit(app, argc, argv, "benchmark"); code >= 0) return code;
-  if (!sim && skill.empty() && train.empty() && decide.empty()) sim = true;  // the default
+  if (!sim && skill.empty() && train.empty() && decide.empty() && !soak) sim = true;  // default
   if (settings.threads > 0) omp_set_num_threads(settings.threads);
 
   return apps::GuardedRun("benchmark", [&]() {
@@ -242,7 +257,62 @@ int main(int argc, char** argv) {
                     skills::TrainBenchTable({total}).c_str());
       }
     }
+    int exit_code = 0;
+    if (soak) {
+      const stormer::sim::Params params = stormer::sim::LoadPreset(preset);
+      if (!json) {
+        std::printf(
+            "\nbenchmark --soak: preset %s, seed %llu, %lld cycles of refereed 2v2 and 11v11 "
+            "games, random legal and illegal commands, invariants checked every cycle\n",
+            preset.c_str(), static_cast<unsigned long long>(soak_settings.seed),
+            static_cast<long long>(soak_settings.cycles));
+        std::fflush(stdout);
+      }
+      const stormer::sim::SoakResult r = stormer::sim::RunSoak(params, soak_settings);
+      for (const std::string& v : r.first_violations) {
+        std::fprintf(stderr, "benchmark: soak violation: %s\n", v.c_str());
+      }
+      if (json) {
+        rows.push_back({{"task", "soak"},
+                        {"preset", preset},
+                        {"seed", soak_settings.seed},
+                        {"cycles", r.cycles},
+                        {"games", r.games},
+                        {"violations", r.violations},
+                        {"seconds", r.seconds},
+                        {"cycles_per_s", r.cycles_per_s},
+                        {"rss_start_kb", r.rss_start_kb},
+                        {"rss_warm_kb", r.rss_warm_kb},
+                        {"rss_end_kb", r.rss_end_kb},
+                        {"rss_growth_kb", r.rss_growth_kb}});
+      } else {
+        std::printf("%-8s %14s %8s %10s %12s %12s %10s %16s\n", "task", "cycles", "games",
+                    "seconds", "cycles/s", "violations", "RSS kB", "RSS growth kB");
+        std::printf("%-8s %14lld %8lld %10.1f %12.4g %12lld %10lld %16lld\n", "soak",
+                    static_cast<long long>(r.cycles), static_cast<long long>(r.games), r.seconds,
+                    r.cycles_per_s, static_cast<long long>(r.violations),
+                    static_cast<long long>(r.rss_end_kb), static_cast<long long>(r.rss_growth_kb));
+        std::printf(
+            "resident memory: %lld kB at the start, %lld kB after the first two games, %lld kB "
+            "at the end\n"
+            "coverage: %lld commands (%lld with illegal arguments, %lld for absent players), "
+            "%lld kicks, %lld catches, %lld tackles, %lld moves, %lld goals, %lld balls out, "
+            "%lld post hits, %lld mode changes, %lld games ended by a catch fault; farthest "
+            "ball %.2f m beyond a pitch line, farthest player %.2f m beyond the margin\n",
+            static_cast<long long>(r.rss_start_kb), static_cast<long long>(r.rss_warm_kb),
+            static_cast<long long>(r.rss_end_kb), static_cast<long long>(r.commands),
+            static_cast<long long>(r.garbage_commands), static_cast<long long>(r.absent_commands),
+            static_cast<long long>(r.kicks), static_cast<long long>(r.catches),
+            static_cast<long long>(r.tackles), static_cast<long long>(r.moves),
+            static_cast<long long>(r.goals), static_cast<long long>(r.ball_out),
+            static_cast<long long>(r.post_collisions), static_cast<long long>(r.mode_changes),
+            static_cast<long long>(r.catch_fault_games), r.max_ball_beyond_pitch,
+            r.max_player_beyond_margin);
+      }
+      std::fflush(stdout);
+      if (r.violations > 0) exit_code = 1;
+    }
     if (json) std::cout << rows.dump(1) << "\n";
-    return 0;
+    return exit_code;
   });
 }

@@ -73,12 +73,12 @@ TEST(ThreadDeterminismTest, BenchmarkTrainRowsAreTheSameForAnyThreadCount) {
 // train-skill with --threads 1 and 3: the same net file but for its wall time.
 void ExpectSameNetForThreads1And3(const std::vector<std::string>& args) {
   const ScratchDir dir;
-  for (int threads : {1, 3}) {
+  for (const char* threads : {"1", "3"}) {
+    const std::string stem = dir.File(std::string("t") + threads);
     std::vector<std::string> argv = {ToolPath("train-skill")};
     argv.insert(argv.end(), args.begin(), args.end());
-    argv.insert(argv.end(), {"--threads", std::to_string(threads), "--quiet", "--out",
-                             dir.File("t" + std::to_string(threads) + ".net")});
-    RunTool(argv, dir.File("t" + std::to_string(threads)));
+    argv.insert(argv.end(), {"--threads", threads, "--quiet", "--out", stem + ".net"});
+    RunTool(argv, stem);
   }
   ExpectSameNetFileButWallTime(dir.File("t1.net"), dir.File("t3.net"));
 }
