@@ -20,10 +20,13 @@ namespace {
 constexpr double kMaxX = kPitchHalfLength + kPitchMargin;  // 57.5 m
 constexpr double kMaxY = kPitchHalfWidth + kPitchMargin;   // 39 m
 // Objects put on the margin (a clamped move, a clearing) may end a little beyond it, as in the
-// server: players stacked there are separated across it by the collision resolver, and a ball
-// held by a goalie who moved there lies player_size + ball_size in front of him. The bound is
-// 1 m wider than the margin.
-constexpr double kMarginSlack = 1.0;        // m
+// server. A ball held by a goalie who moved there lies player_size + ball_size (0.385 m) in
+// front of him: the ball's bound is 1 m wider than the margin. Players moved onto the same
+// point of it (22 moves to (1e9, 1e9) all end at the corner) are separated by the collision
+// resolver into a cluster around that point: 22 discs of 0.3 m, packed at the density 0.9 of
+// discs, need a disc of 1.5 m radius, so the players' bound is 2 m wider.
+constexpr double kBallSlack = 1.0;          // m
+constexpr double kPlayerSlack = 2.0;        // m
 constexpr double kAngleSlack = 1e-12;       // rad
 constexpr double kSpeedSlack = 1.0 + 1e-9;  // rounding of a clamped length
 constexpr int kKickOffCycle = 20;           // 11v11: cycles in before_kick_off before the whistle
@@ -301,7 +304,7 @@ std::vector<std::string> CheckStepInvariants(const Params& p, const WorldState& 
   c.Finite("referee prev_ball_pos", after.referee.prev_ball_pos);
   c.Finite("referee stuck_ref", after.referee.stuck_ref);
   c.Finite("wind", after.wind);
-  c.InPitchMargin("ball pos", after.ball.pos, kMarginSlack);
+  c.InPitchMargin("ball pos", after.ball.pos, kBallSlack);
   if (after.referee.holder < 0) c.Zero("ball accel", after.ball.accel);
 
   // Speeds after the step (§4); a wind may push beyond them, so only without wind.
@@ -329,7 +332,7 @@ std::vector<std::string> CheckStepInvariants(const Params& p, const WorldState& 
     c.Finite("effort", pl.effort);
     c.Finite("recovery", pl.recovery);
     c.Finite("capacity", pl.capacity);
-    c.InPitchMargin("pos", pl.pos, kMarginSlack);
+    c.InPitchMargin("pos", pl.pos, kPlayerSlack);
     c.Zero("accel", pl.accel);
     if (!wind) {
       c.AtMost("speed", pl.vel.R(),

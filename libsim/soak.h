@@ -4,13 +4,14 @@
 // all through Step with noise and referee on, and the invariants PHYSICS.md implies checked
 // after every cycle:
 //   * every value of the world is finite;
-//   * every object stays inside the pitch plus its 5 m margin, plus 1 m (|x| <= 58.5,
-//     |y| <= 40): the referee puts a ball that leaves the pitch back (§11) and no cycle carries
-//     it further than 3.15 m; the server bounds no player (one may run off the pitch), but the
-//     generator sends a player beyond a pitch line back (only purposeful commands for him),
-//     moves and clearings stop at the margin, and the 1 m covers what the server adds there (the
-//     collision resolver separating players stacked on the margin across it, a ball held by a
-//     goalie standing on it); so an object beyond that was put there by Step;
+//   * objects stay inside the pitch plus its 5 m margin plus a slack (ball 1 m: |x| <= 58.5,
+//     |y| <= 40; players 2 m): the referee puts a ball that leaves the pitch back (§11) and no
+//     cycle carries it further than 3.15 m; the server bounds no player (one may run off the
+//     pitch), but the generator sends a player beyond a pitch line back (only purposeful
+//     commands for him), moves and clearings stop at the margin, and the slack covers what the
+//     server adds there (a ball held by a goalie standing on the margin; the collision resolver
+//     spreading players moved onto one point of it into a cluster); so an object beyond that
+//     was put there by Step;
 //   * stamina in [0, stamina_max], effort in [effort_min, effort_max] of the type, recovery
 //     between recover_min and recover_init, capacity in [0, stamina_capacity] (§8); body angles
 //     normalised, neck angles within [minneckang, maxneckang]; lock and ban counters in range;

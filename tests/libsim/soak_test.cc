@@ -55,7 +55,7 @@ TEST(SoakTest, ShortSoakViolatesNoInvariantAndCoversThePhysics) {
   EXPECT_GT(r.goals, 0);
   EXPECT_GT(r.mode_changes, 0);
   EXPECT_LE(r.max_ball_beyond_pitch, kPitchMargin + 1.0);
-  EXPECT_LE(r.max_player_beyond_margin, 1.0);
+  EXPECT_LE(r.max_player_beyond_margin, 2.0);
   EXPECT_GT(r.cycles_per_s, 0.0);
   // Memory: the games allocate nothing that stays.
   if (r.rss_start_kb > 0) {
@@ -150,7 +150,7 @@ TEST(SoakCheckerTest, CatchesSpeedsOverTheirMaximum) {
 
 TEST(SoakCheckerTest, CatchesPositionsOffThePitchAndStaminaOutOfRange) {
   Stepped s = RealStep();
-  s.after.players[2].pos = {0.0, 40.5};
+  s.after.players[2].pos = {0.0, 41.5};
   s.after.ball.pos = {-58.6, 0.0};
   s.after.players[1].effort = 0.5;
   s.after.players[0].stamina = 8000.5;
