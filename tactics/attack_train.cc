@@ -5,7 +5,6 @@
 
 #include <chrono>
 #include <exception>
-#include <filesystem>
 #include <limits>
 #include <memory>
 #include <sstream>
@@ -258,6 +257,8 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
                               const AttackTrainCallbacks& callbacks) {
   const auto t_start = std::chrono::steady_clock::now();
   const S s = ResolveAttackTrainSettings(settings);
+  // A fresh run would overwrite an earlier run's checkpoint: refused before any work.
+  if (!s.resume) rl::RefuseExistingCheckpoint(s.checkpoint);
   const rl::SettingsTable<S> table = AttackTrainTable();
   const AttackEnv env = MakeAttackEnv(s.task, s.preset, s.nets_dir);
   const AttackFeatureMap map(env.params, env.settings, env.rules);
@@ -291,11 +292,6 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
   }
   double seconds_before = 0.0;
   int64_t point_goals = 0, point_episodes = 0;  // training goals since the last curve point
-  if (!s.resume && std::filesystem::exists(s.checkpoint)) {
-    throw rl::FileError(s.checkpoint,
-                        "a checkpoint exists: pass --resume to continue it, or remove it to start "
-                        "afresh");
-  }
   if (s.resume) {
     const rl::TrainerCheckpoint ck = rl::LoadCheckpoint(s.checkpoint);
     if (ck.trainer != kCheckpointKind) {
