@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Retrains the nets shipped in data/nets/ (or in the directory given as $1) with the documented
 # commands: every move with its skill-table defaults (the settings of the shipped nets), seed 1,
-# under both presets. Deterministic: the same command writes the same weights on any machine
-# and for any --threads. Kick speed classes take 10 cycles (3.0: 20), as the README says.
+# under both presets; then the attack's PPQ nets and learners (three seeds each, v19).
+# Deterministic: the same command writes the same weights on any machine and for any --threads.
+# Kick speed classes take 10 cycles (3.0: 20), as the README says.
 # THREADS (default 1) sets --threads: one thread per run is the fastest on a loaded machine,
 # where every lookahead's thread team waits for a descheduled core.
 set -euo pipefail
@@ -32,3 +33,29 @@ for preset in v19 paper; do
     --out "$out/stop-ball-0.5-$preset.net"
 done
 rm -f "$out"/*.ckpt
+
+# The attack (v19 only: the task was calibrated under v19). Each learner with seeds 1, 2, 3; the
+# shipped file is the seed whose best curve point has the highest progress-set rate (column
+# successes of the CSV; ties: the lower seed). NFQ runs 6000 episodes (fits are its cost).
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+for task in 2v1 2v2; do
+  "$bin/train-ppq" --task "$task" --seed 1 --threads "$threads" --out "$out/ppq-$task-v19.net"
+  for learner in iql optimistic nfq; do
+    extra=()
+    [ "$learner" = nfq ] && extra=(--episodes 6000)
+    best=""
+    best_goals=-1
+    for seed in 1 2 3; do
+      base="$work/tactic-$task-$learner-v19-seed$seed"
+      "$bin/train-$task" --learner "$learner" --seed "$seed" --threads "$threads" --quiet \
+        "${extra[@]}" --out "$base.net"
+      goals=$(tail -n +2 "$base.csv" | cut -d, -f6 | sort -n | tail -1)
+      if [ "$goals" -gt "$best_goals" ]; then
+        best_goals=$goals
+        best=$base
+      fi
+    done
+    for ext in net csv svg; do cp "$best.$ext" "$out/tactic-$task-$learner-v19.$ext"; done
+  done
+done
