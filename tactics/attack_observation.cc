@@ -15,15 +15,6 @@ constexpr double kCap = 20.0;  // m, for the "/ 20" distances
 
 sim::Vec2 At(const Eigen::VectorXd& v, int i) { return {v[i], v[i + 1]}; }
 
-// Distance from p to the segment a-b.
-double SegmentDistance(sim::Vec2 p, sim::Vec2 a, sim::Vec2 b) {
-  const sim::Vec2 ab = b - a;
-  const double len2 = ab.R2();
-  double t = len2 > 0.0 ? (p - a).Dot(ab) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return (p - (a + ab * t)).R();
-}
-
 // Distance of an observation-frame point inside the pitch lines (negative outside).
 double InsidePitch(sim::Vec2 c) {
   const double x = sim::kPitchHalfLength - c.x;  // field x
@@ -31,6 +22,28 @@ double InsidePitch(sim::Vec2 c) {
 }
 
 }  // namespace
+
+double SegmentDistance(sim::Vec2 p, sim::Vec2 a, sim::Vec2 b) {
+  const sim::Vec2 ab = b - a;
+  const double len2 = ab.R2();
+  const double t = len2 > 0.0 ? std::clamp((p - a).Dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + ab * t)).R();
+}
+
+int DirectionTowardsGoal(sim::Vec2 from) {
+  const sim::Vec2 bearing = -from;
+  int best = 0;
+  double best_dot = -2.0;
+  for (int k = 0; k < kNumDirections; ++k) {
+    const double th = DirectionAngle(k);
+    const double dot = bearing.Dot({-std::cos(th), std::sin(th)}) / std::max(bearing.R(), 1e-9);
+    if (dot > best_dot + 1e-12) {
+      best_dot = dot;
+      best = k;
+    }
+  }
+  return best;
+}
 
 AttackObservation Observe(const sim::Params& params, const AttackSettings& settings,
                           const sim::WorldState& w, int self) {

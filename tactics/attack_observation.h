@@ -60,6 +60,12 @@ struct AttackObservation {
   bool has_ball = false;  // the ball is kickable for self
 };
 
+/// Distance from p to the segment a-b, m.
+double SegmentDistance(sim::Vec2 p, sim::Vec2 a, sim::Vec2 b);
+/// The direction k (0..7, observation frame) nearest the bearing from `from` to the goal centre
+/// (the origin of the observation frame); ties: the lowest k.
+int DirectionTowardsGoal(sim::Vec2 from);
+
 /// The observation of attacker `self` (0 or 1).
 AttackObservation Observe(const sim::Params& params, const AttackSettings& settings,
                           const sim::WorldState& world, int self);

@@ -5,16 +5,6 @@
 #include <cmath>
 
 namespace stormer::tactics {
-namespace {
-
-double SegmentDistance(sim::Vec2 p, sim::Vec2 a, sim::Vec2 b) {
-  const sim::Vec2 ab = b - a;
-  const double len2 = ab.R2();
-  const double t = len2 > 0.0 ? std::clamp((p - a).Dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + ab * t)).R();
-}
-
-}  // namespace
 
 GreedyPolicy::GreedyPolicy(const sim::Params& params, const AttackSettings& settings,
                            const MoveRules& rules, double shoot_distance)
@@ -49,19 +39,7 @@ int GreedyPolicy::Choose(const AttackDecision& d, rl::Rng*) {
     }
     return best;
   }
-  const sim::Vec2 self{v[kObsSelf], v[kObsSelf + 1]};
-  const sim::Vec2 bearing = -self;
-  int best = 0;
-  double best_dot = -2.0;
-  for (int k = 0; k < kNumDirections; ++k) {
-    const double th = DirectionAngle(k);
-    const double dot = bearing.Dot({-std::cos(th), std::sin(th)}) / std::max(bearing.R(), 1e-9);
-    if (dot > best_dot + 1e-12) {
-      best_dot = dot;
-      best = k;
-    }
-  }
-  return kDribble0 + best;
+  return kDribble0 + DirectionTowardsGoal({v[kObsSelf], v[kObsSelf + 1]});
 }
 
 }  // namespace stormer::tactics

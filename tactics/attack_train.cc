@@ -7,7 +7,6 @@
 #include <exception>
 #include <limits>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 
 #include "librl/binary_io.h"
@@ -15,6 +14,7 @@
 #include "librl/rng.h"
 #include "librl/text.h"
 #include "skills/common/skill_nets.h"
+#include "skills/common/skill_train.h"
 #include "tactics/attack_observation.h"
 
 namespace stormer::tactics {
@@ -28,18 +28,6 @@ constexpr uint64_t kExploreStream = 0xE4B1;
 constexpr uint64_t kInitStream = 0x1A17;
 constexpr const char* kCheckpointKind = "tactics";
 const std::vector<std::string> kExtraColumns = {"transitions", "epsilon"};
-
-std::vector<int> ParseHidden(const std::string& text) {
-  std::vector<int> sizes;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    const int n = rl::ParseSettingNumber<int>(item, 1, 1024);
-    sizes.push_back(n);
-  }
-  if (sizes.empty()) throw rl::SettingError("hidden: give layer sizes, e.g. 16 or 16,8");
-  return sizes;
-}
 
 std::string WithExtension(const std::string& path, const std::string& ext) {
   const size_t slash = path.find_last_of('/');
@@ -140,7 +128,7 @@ rl::SettingsTable<S> AttackTrainTable() {
                                           &S::hidden, {}, true);
     auto set = e.set;
     e.set = [set](S* s, const std::string& text) {
-      ParseHidden(text);
+      skills::ParseHidden(text);
       set(s, text);
     };
     t.push_back(std::move(e));
@@ -200,7 +188,7 @@ double PaperGreedyRate(const std::string& task) { return task == "2v1" ? 0.35 : 
 
 AttackTrainSettings ResolveAttackTrainSettings(const AttackTrainSettings& in) {
   S s = in;
-  ParseHidden(s.hidden);
+  skills::ParseHidden(s.hidden);
   if (s.task != "2v1" && s.task != "2v2") throw rl::SettingError("task: one of 2v1, 2v2");
   if (s.out.empty()) {
     s.out = "tactic-" + s.task + "-" + s.learner + "-" + skills::PresetLabel(s.preset) + "-seed" +
@@ -262,7 +250,7 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
   const rl::SettingsTable<S> table = AttackTrainTable();
   const AttackEnv env = MakeAttackEnv(s.task, s.preset, s.nets_dir);
   const AttackFeatureMap map(env.params, env.settings, env.rules);
-  const std::vector<int> hidden = ParseHidden(s.hidden);
+  const std::vector<int> hidden = skills::ParseHidden(s.hidden);
   const bool nfq = s.learner == "nfq";
   const bool optimistic = s.learner == "optimistic";
   const double tolerance = optimistic ? s.tolerance : 0.0;

@@ -25,22 +25,6 @@ constexpr uint64_t kExploreStream = 0x99A2;
 constexpr uint64_t kInitStream = 0x99A3;
 const double kThresholds[] = {0.8, 0.85, 0.9, 0.95, 0.98};
 
-// The direction k (observation frame) nearest the bearing from `from` to the goal centre.
-int TowardsGoal(sim::Vec2 from) {
-  const sim::Vec2 bearing = -from;
-  int best = 0;
-  double best_dot = -2.0;
-  for (int k = 0; k < kNumDirections; ++k) {
-    const double th = DirectionAngle(k);
-    const double dot = bearing.Dot({-std::cos(th), std::sin(th)}) / std::max(bearing.R(), 1e-9);
-    if (dot > best_dot + 1e-12) {
-      best_dot = dot;
-      best = k;
-    }
-  }
-  return best;
-}
-
 // Greedy, with a random legal move with probability `explore` (situation episodes).
 class ExplorePolicy : public AttackPolicy {
  public:
@@ -144,7 +128,7 @@ int PpqPolicy::Choose(const AttackDecision& d, rl::Rng*) {
   if (!d.obs->has_ball) {
     const double me = v[tail + 3], mate = v[tail + 4];
     if (me < mate || (me == mate && d.attacker == 0)) return kIntercept;
-    if (self.R() > go_goal_distance_) return kGo0 + TowardsGoal(self);
+    if (self.R() > go_goal_distance_) return kGo0 + DirectionTowardsGoal(self);
     return kWait;
   }
   double p[kNumBallMoves];
@@ -159,7 +143,7 @@ int PpqPolicy::Choose(const AttackDecision& d, rl::Rng*) {
   const sim::Vec2 ball{v[kObsBall], v[kObsBall + 1]};
   const sim::Vec2 mate{v[kObsMate], v[kObsMate + 1]};
   if (mate.R() < ball.R()) order.push_back(kPass);
-  const int towards = kDribble0 + TowardsGoal(self);
+  const int towards = kDribble0 + DirectionTowardsGoal(self);
   order.push_back(towards);
   std::vector<int> others;
   for (int k = 0; k < kNumDirections; ++k) {
