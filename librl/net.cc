@@ -135,6 +135,85 @@ void Net::InitUniform(double range, Rng* rng) {
   for (Eigen::Index i = 0; i < params_.size(); ++i) params_[i] = rng->Uniform(-range, range);
 }
 
+namespace {
+
+// Columns per tile of the tiled forward pass.
+constexpr int kForwardTile = 8;
+
+// Largest layer the tiled pass keeps on the stack; wider nets use the column pass.
+constexpr int kMaxTileUnits = 128;
+
+// f(z) of one unit, written without branches so that loops over units and columns vectorise.
+[[gnu::always_inline]] inline double ActivateUnit(Activation act, double z) {
+  switch (act) {
+    case Activation::kLinear:
+      return z;
+    case Activation::kTanh:
+      return DetTanh(std::clamp(z, -kTanhClip, kTanhClip));
+    case Activation::kLogistic:
+      return DetLogistic(std::clamp(z, -kLogisticClip, kLogisticClip));
+  }
+  return z;
+}
+
+// One layer over one column: z = b + sum_k W(:,k) * a(k), accumulated in k order, then the
+// activation.
+void ColumnLayer(const double* w, const double* b, int n_in, int n_out, Activation act,
+                 const double* a, double* z) {
+  for (int i = 0; i < n_out; ++i) z[i] = b[i];
+  for (int k = 0; k < n_in; ++k) {
+    const double ak = a[k];
+    const double* wk = w + static_cast<Eigen::Index>(k) * n_out;
+    for (int i = 0; i < n_out; ++i) z[i] += ak * wk[i];
+  }
+  for (int i = 0; i < n_out; ++i) z[i] = ActivateUnit(act, z[i]);
+}
+
+// One layer over a tile of kForwardTile columns held unit-major (a[k * kForwardTile + j] is
+// unit k of column j): the same operations in the same order per column as ColumnLayer, with
+// the columns in the SIMD lanes. Compiled for AVX2 and for the baseline, chosen at run time;
+// lanes never interact and nothing is contracted (-ffp-contract=off), so both give the same
+// bits.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void TileLayer(const double* w, const double* b, int n_in, int n_out, Activation act,
+               const double* a, double* z) {
+  constexpr int T = kForwardTile;
+  for (int i = 0; i < n_out; ++i) {
+    for (int j = 0; j < T; ++j) z[i * T + j] = b[i];
+  }
+  for (int k = 0; k < n_in; ++k) {
+    const double* ak = a + k * T;
+    const double* wk = w + static_cast<Eigen::Index>(k) * n_out;
+    for (int i = 0; i < n_out; ++i) {
+      const double wki = wk[i];
+      double* zi = z + i * T;
+      for (int j = 0; j < T; ++j) zi[j] += ak[j] * wki;
+    }
+  }
+  const int m = n_out * T;
+  switch (act) {
+    case Activation::kLinear:
+      break;
+    case Activation::kTanh: {
+      // Local copies of the clip limits: clamping against the namespace constants keeps GCC
+      // from turning the clamp into a min/max, and the loop would stay scalar.
+      constexpr double c = kTanhClip;
+      for (int i = 0; i < m; ++i) z[i] = DetTanh(std::clamp(z[i], -c, c));
+      break;
+    }
+    case Activation::kLogistic: {
+      constexpr double c = kLogisticClip;
+      for (int i = 0; i < m; ++i) z[i] = DetLogistic(std::clamp(z[i], -c, c));
+      break;
+    }
+  }
+}
+
+}  // namespace
+
 void Net::ForwardInto(const Eigen::Ref<const Eigen::MatrixXd>& inputs, int n,
                       NetWorkspace* ws) const {
   assert(inputs.rows() == num_inputs() && inputs.cols() >= n);
@@ -149,38 +228,39 @@ void Net::ForwardInto(const Eigen::Ref<const Eigen::MatrixXd>& inputs, int n,
     double* y = a0.data() + static_cast<Eigen::Index>(j) * n_inputs;
     for (int i = 0; i < n_inputs; ++i) y[i] = x[i] > 0.0 ? pos[i] * x[i] : neg[i] * x[i];
   }
-  // Layers: z = b + sum_k W(:,k) * a(k), accumulated in k order, then the activation. Raw loops
-  // over contiguous columns: the compiler vectorises the inner loop over units, which does not
-  // change the per-unit order of operations.
+  // Full tiles of kForwardTile columns go through the tiled pass (columns in SIMD lanes), the
+  // rest column by column; both do the same operations per column, so a column's output does
+  // not depend on the batch it is in.
+  const int widest = *std::max_element(sizes_.begin(), sizes_.end());
+  const int tiled = widest <= kMaxTileUnits ? n - n % kForwardTile : 0;
+  constexpr int T = kForwardTile;
+  alignas(64) double tile_in[kMaxTileUnits * T];
+  alignas(64) double tile_out[kMaxTileUnits * T];
+  for (int j0 = 0; j0 < tiled; j0 += T) {
+    for (int k = 0; k < n_inputs; ++k) {
+      for (int j = 0; j < T; ++j) tile_in[k * T + j] = a0(k, j0 + j);
+    }
+    for (int l = 0; l < num_layers(); ++l) {
+      const int n_out = sizes_[l + 1];
+      TileLayer(params_.data() + weight_offset_[l], params_.data() + bias_offset_[l], sizes_[l],
+                n_out, activations_[l], tile_in, tile_out);
+      Eigen::MatrixXd& act = ws->act_[l + 1];
+      for (int j = 0; j < T; ++j) {
+        for (int i = 0; i < n_out; ++i) act(i, j0 + j) = tile_out[i * T + j];
+      }
+      std::copy(tile_out, tile_out + n_out * T, tile_in);
+    }
+  }
   for (int l = 0; l < num_layers(); ++l) {
     const double* w = params_.data() + weight_offset_[l];
     const double* b = params_.data() + bias_offset_[l];
     const int n_in = sizes_[l];
     const int n_out = sizes_[l + 1];
-    const Activation act = activations_[l];
     const double* in = ws->act_[l].data();
     double* out = ws->act_[l + 1].data();
-    for (int j = 0; j < n; ++j) {
-      const double* a = in + static_cast<Eigen::Index>(j) * n_in;
-      double* z = out + static_cast<Eigen::Index>(j) * n_out;
-      for (int i = 0; i < n_out; ++i) z[i] = b[i];
-      for (int k = 0; k < n_in; ++k) {
-        const double ak = a[k];
-        const double* wk = w + static_cast<Eigen::Index>(k) * n_out;
-        for (int i = 0; i < n_out; ++i) z[i] += ak * wk[i];
-      }
-      switch (act) {
-        case Activation::kLinear:
-          break;
-        case Activation::kTanh:
-          for (int i = 0; i < n_out; ++i) z[i] = DetTanh(std::clamp(z[i], -kTanhClip, kTanhClip));
-          break;
-        case Activation::kLogistic:
-          for (int i = 0; i < n_out; ++i) {
-            z[i] = DetLogistic(std::clamp(z[i], -kLogisticClip, kLogisticClip));
-          }
-          break;
-      }
+    for (int j = tiled; j < n; ++j) {
+      ColumnLayer(w, b, n_in, n_out, activations_[l], in + static_cast<Eigen::Index>(j) * n_in,
+                  out + static_cast<Eigen::Index>(j) * n_out);
     }
   }
 }

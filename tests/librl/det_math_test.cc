@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace stormer::rl {
 namespace {
@@ -42,3 +44,23 @@ TEST(DetMath, TanhIsOddAndBounded) {
 
 }  // namespace
 }  // namespace stormer::rl
+
+// The bits of DetExp, DetTanh and DetLogistic over their range, pinned: a rewrite of the
+// polynomial or of the 2^k construction (e.g. to let loops vectorise) must not change one bit,
+// or every net output, trained weight and benchmark count would move.
+TEST(DetMath, BitsArePinned) {
+  uint64_t h = 0xcbf29ce484222325ULL;
+  auto mix = [&h](double v) {
+    uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    h ^= b;
+    h *= 0x100000001b3ULL;
+  };
+  for (int i = 0; i <= 100000; ++i) {
+    const double x = -40.0 + 80.0 * i / 100000.0;
+    mix(stormer::rl::DetExp(x));
+    mix(stormer::rl::DetTanh(x * 0.25));
+    mix(stormer::rl::DetLogistic(x * 0.5));
+  }
+  EXPECT_EQ(h, 0xc1a5b298d5dd21a0ULL);
+}

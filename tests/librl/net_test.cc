@@ -7,7 +7,9 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <new>
 #include <stdexcept>
 #include <vector>
@@ -155,6 +157,44 @@ TEST(Net, BatchedForwardEqualsSingleForwardBitwise) {
   Eigen::MatrixXd part(1, 10);
   net.Forward(x.middleCols(20, 10), part, &batch_ws);
   for (int j = 0; j < 10; ++j) EXPECT_EQ(part(0, j), out(0, 20 + j));
+}
+
+// The output bits of seeded nets of several shapes (every activation, one to three outputs,
+// batches with full tiles and a remainder) are pinned: the forward pass may be reorganised for
+// speed (tiles of columns in SIMD lanes) but must not change one bit.
+TEST(Net, ForwardBitsArePinned) {
+  struct Shape {
+    std::vector<int> sizes;
+    std::vector<Activation> activations;
+  };
+  const std::vector<Shape> shapes = {
+      {{5, 20, 1}, {Activation::kTanh, Activation::kLogistic}},
+      {{6, 16, 12, 3}, {Activation::kTanh, Activation::kTanh, Activation::kLinear}},
+      {{9, 7, 2}, {Activation::kLogistic, Activation::kLogistic}}};
+  uint64_t h = 0xcbf29ce484222325ULL;
+  for (size_t t = 0; t < shapes.size(); ++t) {
+    Net net(shapes[t].sizes, shapes[t].activations);
+    Rng rng(100 + t);
+    net.InitUniform(1.5, &rng);
+    for (int i = 0; i < net.num_inputs(); ++i) net.SetInputScale(i, 0.5 + i * 0.25, 1.0 + i * 0.1);
+    const int n = 69;
+    Eigen::MatrixXd x(net.num_inputs(), n);
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < net.num_inputs(); ++i) x(i, j) = rng.Uniform(-3.0, 3.0);
+    }
+    Eigen::MatrixXd out(net.num_outputs(), n);
+    NetWorkspace ws;
+    net.Forward(x, out, &ws);
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < net.num_outputs(); ++i) {
+        uint64_t b;
+        std::memcpy(&b, &out(i, j), sizeof b);
+        h ^= b;
+        h *= 0x100000001b3ULL;
+      }
+    }
+  }
+  EXPECT_EQ(h, 0x113f9d28e40a4fcdULL);
 }
 
 TEST(Net, BatchedForwardDoesNotAllocateWithAReservedWorkspace) {
