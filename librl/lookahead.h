@@ -107,6 +107,22 @@ class Lookahead {
     Reserve(actions, candidates, static_cast<int>(nets.size()));
     const bool noisy = settings_.noisy_samples > 0;
     const bool parallel = candidates >= settings_.min_parallel_candidates && !omp_in_parallel();
+    // Model successors of an MDP that batches them: one call per thread over a contiguous
+    // range of actions (the same ranges as the static schedule below).
+    bool batched = false;
+    if constexpr (BatchSuccessorMdp<M>) {
+      if (!noisy) {
+        batched = true;
+#pragma omp parallel if (parallel)
+        {
+          const int threads = omp_get_num_threads();
+          const int id = omp_get_thread_num();
+          const int begin = static_cast<int>(static_cast<int64_t>(actions) * id / threads);
+          const int end = static_cast<int>(static_cast<int64_t>(actions) * (id + 1) / threads);
+          if (end > begin) mdp_->Successors(s, begin, end - begin, successors_.data() + begin);
+        }
+      }
+    }
 #pragma omp parallel for schedule(static) if (parallel)
     for (int c = 0; c < candidates; ++c) {
       const int a = c / k;
@@ -115,7 +131,7 @@ class Lookahead {
         Rng rng(DeriveSeed(sample_seed, static_cast<uint64_t>(a), static_cast<uint64_t>(c % k)),
                 kLookaheadSampleStream);
         mdp_->Step(s, a, &rng, &out);
-      } else {
+      } else if (!batched) {
         mdp_->Successor(s, a, &out);
       }
       terminal_[c] = mdp_->Classify(out);

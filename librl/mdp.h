@@ -48,6 +48,13 @@
 //                                            the ball out of the kickable ring). Lookahead then
 //                                            charges q = risk * 1 + (1 - risk) * (c_step + J(s)).
 //                                            Return 0 when the noise cannot matter.
+//   void Successors(const State& s, int first, int count, State* out) const;
+//                                            out[i] = Successor(s, first + i) for i < count,
+//                                            bit for bit, computed together (e.g. by libsim's
+//                                            batched model successors, which share what the
+//                                            candidates have in common). Lookahead uses it in
+//                                            place of Successor; it is called concurrently on
+//                                            disjoint ranges.
 //
 // Costs: a transition into S+ costs 0, into S- costs 1, otherwise StepCost(); J = 0 on S+ and 1
 // on S- are fixed and never learned. (See LookaheadSettings for the Brainstormers-code variant
@@ -146,6 +153,13 @@ double ValueBoundOf(const M& mdp, const typename M::State& s) {
 template <typename M>
 concept FailureRiskMdp = Mdp<M> && requires(const M& mdp, const typename M::State& s) {
   { mdp.FailureRisk(s) } -> std::convertible_to<double>;
+};
+
+// An MDP that computes the model successors of many actions at once (see the file comment).
+template <typename M>
+concept BatchSuccessorMdp = Mdp<M> && requires(const M& mdp, const typename M::State& s, int first,
+                                               int count, typename M::State* out) {
+  { mdp.Successors(s, first, count, out) } -> std::same_as<void>;
 };
 
 // The failure risk of non-terminal model successor *s*: mdp.FailureRisk(s) for a

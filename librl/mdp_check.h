@@ -4,8 +4,10 @@
 // several OpenMP threads agree with serial ones (the concurrency contract of mdp.h). Every skill's
 // and tactic's MDP should pass CheckMdp in its tests.
 //
-// States are compared through their classification and (for non-terminal states) the bits of
-// their feature vectors, so State needs no operator==.
+// States are compared through everything lookahead reads of them (classification, terminal
+// cost or feature bits, net index, value bound, failure risk), so State needs no operator==. An
+// MDP with batched model successors (BatchSuccessorMdp) must give Successor's bits for every
+// action of every visited state, whole range and sub-range.
 #pragma once
 
 #include <omp.h>
@@ -33,19 +35,27 @@ struct MdpCheckSettings {
 
 namespace internal {
 
-// Classification plus feature bits of a state (features only when non-terminal).
+// Everything lookahead reads of a state: its classification, and the bits of its terminal cost
+// (terminal) or of its features, net index, value bound and failure risk (non-terminal).
 template <Mdp M>
 std::vector<uint64_t> Signature(const M& mdp, const typename M::State& s) {
+  auto bits = [](double v) {
+    uint64_t b = 0;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
+  };
   const Terminal t = mdp.Classify(s);
   std::vector<uint64_t> sig{static_cast<uint64_t>(t)};
-  if (t != Terminal::kNone) return sig;
+  if (t != Terminal::kNone) {
+    sig.push_back(bits(TerminalCostOf(mdp, s, t)));
+    return sig;
+  }
   std::vector<double> x(static_cast<size_t>(mdp.NumFeatures()));
   mdp.Features(s, x.data());
-  for (double v : x) {
-    uint64_t bits = 0;
-    std::memcpy(&bits, &v, sizeof bits);
-    sig.push_back(bits);
-  }
+  for (double v : x) sig.push_back(bits(v));
+  sig.push_back(static_cast<uint64_t>(NetIndexOf(mdp, s)));
+  sig.push_back(bits(ValueBoundOf(mdp, s)));
+  sig.push_back(bits(FailureRiskOf(mdp, s)));
   return sig;
 }
 
@@ -106,6 +116,25 @@ std::vector<std::string> CheckMdp(const M& mdp, const MdpCheckSettings& settings
       }
       const int k = NetIndexOf(mdp, s);
       if (k < 0 || k >= nets) report(where, "NetIndex " + std::to_string(k) + " out of range");
+      if constexpr (BatchSuccessorMdp<M>) {
+        // The batched model successors are the one-by-one ones, for every action (and for a
+        // sub-range, as lookahead's threads ask for them).
+        std::vector<State> all(static_cast<size_t>(actions));
+        mdp.Successors(s, 0, actions, all.data());
+        const int first = actions / 3;
+        std::vector<State> part(static_cast<size_t>(actions - first));
+        mdp.Successors(s, first, actions - first, part.data());
+        for (int a = 0; a < actions; ++a) {
+          State one;
+          mdp.Successor(s, a, &one);
+          const std::vector<uint64_t> sig = internal::Signature(mdp, one);
+          if (sig != internal::Signature(mdp, all[static_cast<size_t>(a)]) ||
+              (a >= first &&
+               sig != internal::Signature(mdp, part[static_cast<size_t>(a - first)]))) {
+            report(where, "Successors(s) differs from Successor(s, " + std::to_string(a) + ")");
+          }
+        }
+      }
       for (int j = 0; j < settings.successor_actions; ++j) {
         const int a = chooser.UniformInt(actions);
         State m1, m2;

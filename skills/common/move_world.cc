@@ -1,6 +1,8 @@
 // The moves' scratch world; see move_world.h.
 #include "skills/common/move_world.h"
 
+#include <vector>
+
 namespace stormer::skills {
 
 sim::WorldState& MoveScratchWorld(const sim::Player& player, const sim::Player* second,
@@ -18,6 +20,21 @@ sim::WorldState& MoveScratchWorld(const sim::Player& player, const sim::Player* 
   w.wind_rand = 0.0;
   w.rng.Seed(noise ? noise_seed : kModelRngSeed);
   return w;
+}
+
+const sim::ModelBatch& MoveModelSuccessors(const sim::Params& params, const sim::Player& player,
+                                           const sim::Player* second, const sim::Ball& ball, int t,
+                                           std::span<const sim::Command> commands) {
+  thread_local sim::ModelBatch batch;
+  const sim::WorldState& w = MoveScratchWorld(player, second, ball, t, false, 0);
+  batch.Compute(params, w, 0, commands);
+  return batch;
+}
+
+std::span<sim::Command> MoveCommandBuffer(int n) {
+  thread_local std::vector<sim::Command> buffer;
+  if (static_cast<int>(buffer.size()) < n) buffer.resize(n);
+  return std::span<sim::Command>(buffer.data(), n);
 }
 
 sim::Player StartPlayer(const sim::Params& params, sim::Side side, double body_rad) {

@@ -9,6 +9,7 @@
 #include <span>
 
 #include "libsim/command.h"
+#include "libsim/model_batch.h"
 #include "libsim/params.h"
 #include "libsim/step.h"
 #include "libsim/world_state.h"
@@ -25,6 +26,18 @@ inline constexpr uint64_t kModelRngSeed = 0x30DE1;
 /// player dashing exactly onto the ball), and must be a function of the state alone.
 sim::WorldState& MoveScratchWorld(const sim::Player& player, const sim::Player* second,
                                   const sim::Ball& ball, int t, bool noise, uint64_t noise_seed);
+
+/// The calling thread's batched noise-free model successors of the move world (as
+/// MoveScratchWorld builds it, noise off) under `commands` of the player (index 0; the second
+/// player, if any, does nothing): sim::ModelBatch, candidate i = commands[i]. Valid until the
+/// next call on this thread. Bit-identical to stepping MoveScratchWorld with StepMoveWorld.
+const sim::ModelBatch& MoveModelSuccessors(const sim::Params& params, const sim::Player& player,
+                                           const sim::Player* second, const sim::Ball& ball, int t,
+                                           std::span<const sim::Command> commands);
+
+/// The calling thread's buffer of `n` commands for MoveModelSuccessors (reused: no allocation
+/// once large enough).
+std::span<sim::Command> MoveCommandBuffer(int n);
 
 /// A player for a move's start state: unum 1 of `side`, at rest at the origin with body angle
 /// body_rad, the default player type and start-of-half stamina (WorldState::AddPlayer's player).

@@ -94,6 +94,21 @@ void DribbleMdp::Successor(const State& s, int action, State* out) const {
   Apply(s, DribbleActionCommand(action), false, 0, out);
 }
 
+void DribbleMdp::Successors(const State& s, int first, int count, State* out) const {
+  const std::span<sim::Command> commands = MoveCommandBuffer(count);
+  for (int i = 0; i < count; ++i) commands[i] = DribbleActionCommand(first + i);
+  const sim::ModelBatch& batch =
+      MoveModelSuccessors(params_, s.player, nullptr, s.ball, s.t, commands);
+  for (int i = 0; i < count; ++i) {
+    State& next = out[i];
+    next.ball = batch.BallOf(i);
+    batch.Actor(i, &next.player);
+    next.target = s.target;
+    next.t = s.t + 1;
+    next.terminal = ClassifyWorld(next.ball, next.player, next.target);
+  }
+}
+
 void DribbleMdp::Step(const State& s, int action, rl::Rng* rng, State* out) const {
   Apply(s, DribbleActionCommand(action), true, rng->NextU64(), out);
 }

@@ -81,6 +81,8 @@ class DribbleMdp {
   int NumActions() const { return kDribbleNumActions; }
   sim::Command ActionCommand(const State& s, int action) const;
   void Successor(const State& s, int action, State* out) const;
+  /// Successor of actions first .. first + count - 1 at once (libsim's batched model).
+  void Successors(const State& s, int first, int count, State* out) const;
   void Step(const State& s, int action, rl::Rng* rng, State* out) const;
   void Apply(const State& s, const sim::Command& command, bool noise, uint64_t noise_seed,
              State* out) const;
@@ -107,5 +109,6 @@ class DribbleMdp {
 };
 
 static_assert(MoveMdp<DribbleMdp>);
+static_assert(rl::BatchSuccessorMdp<DribbleMdp>);
 
 }  // namespace stormer::skills

@@ -87,11 +87,33 @@ void GoToPositionMdp::Apply(const State& s, const sim::Command& c, bool noise, u
       MoveScratchWorld(s.player, s.has_opponent ? &s.opponent : nullptr, parked, s.t, noise, seed);
   StepMoveWorld(params_, &w, std::span<const sim::Command>(&c, 1), noise);
   out->player = w.players[0];
-  out->has_opponent = s.has_opponent;
   out->opponent = s.has_opponent ? w.players[1] : s.opponent;
+  Finish(s, noise, out);
+}
+
+void GoToPositionMdp::Successors(const State& s, int first, int count, State* out) const {
+  const std::span<sim::Command> commands = MoveCommandBuffer(count);
+  for (int i = 0; i < count; ++i) commands[i] = GoToPositionActionCommand(first + i);
+  sim::Ball parked;
+  parked.pos = {0.0, -60.0};
+  const sim::ModelBatch& batch = MoveModelSuccessors(
+      params_, s.player, s.has_opponent ? &s.opponent : nullptr, parked, s.t, commands);
+  for (int i = 0; i < count; ++i) {
+    batch.Actor(i, &out[i].player);
+    if (s.has_opponent) {
+      batch.PlayerOf(i, 1, &out[i].opponent);
+    } else {
+      out[i].opponent = s.opponent;
+    }
+    Finish(s, false, &out[i]);
+  }
+}
+
+void GoToPositionMdp::Finish(const State& s, bool noise, State* out) const {
+  out->has_opponent = s.has_opponent;
   out->target = s.target;
   out->t = s.t + 1;
-  out->collided = s.has_opponent && (w.players[0].state_bits & sim::kPlayerCollide) != 0;
+  out->collided = s.has_opponent && (out->player.state_bits & sim::kPlayerCollide) != 0;
   out->failure_risk = 0.0;
   if (!noise && settings_.failure_risk && s.has_opponent && !out->collided) {
     // The noisy step moves the player by up to player_rand * |v| (v after the dash, before

@@ -105,6 +105,8 @@ class GoToPositionMdp {
     return GoToPositionActionCommand(action);
   }
   void Successor(const State& s, int action, State* out) const;
+  /// Successor of actions first .. first + count - 1 at once (libsim's batched model).
+  void Successors(const State& s, int first, int count, State* out) const;
   void Step(const State& s, int action, rl::Rng* rng, State* out) const;
   void Apply(const State& s, const sim::Command& command, bool noise, uint64_t noise_seed,
              State* out) const;
@@ -127,11 +129,16 @@ class GoToPositionMdp {
   const GoToPositionMdpSettings& settings() const { return settings_; }
 
  private:
+  // The rest of a transition once out->player and out->opponent hold the step's result:
+  // collision and failure risk.
+  void Finish(const State& s, bool noise, State* out) const;
+
   sim::Params params_;
   GoToPositionMdpSettings settings_;
 };
 
 static_assert(rl::Mdp<GoToPositionMdp>);
+static_assert(rl::BatchSuccessorMdp<GoToPositionMdp>);
 static_assert(MoveMdp<GoToPositionMdp>);
 static_assert(rl::FailureRiskMdp<GoToPositionMdp>);
 

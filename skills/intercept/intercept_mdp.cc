@@ -120,6 +120,18 @@ void InterceptMdp::Successor(const State& s, int action, State* out) const {
   Apply(s, InterceptActionCommand(action), false, 0, out);
 }
 
+void InterceptMdp::Successors(const State& s, int first, int count, State* out) const {
+  const std::span<sim::Command> commands = MoveCommandBuffer(count);
+  for (int i = 0; i < count; ++i) commands[i] = InterceptActionCommand(first + i);
+  const sim::ModelBatch& batch =
+      MoveModelSuccessors(params_, s.player, nullptr, s.ball, s.t, commands);
+  for (int i = 0; i < count; ++i) {
+    out[i].ball = batch.BallOf(i);
+    batch.Actor(i, &out[i].player);
+    out[i].t = s.t + 1;
+  }
+}
+
 void InterceptMdp::Step(const State& s, int action, rl::Rng* rng, State* out) const {
   Apply(s, InterceptActionCommand(action), true, rng->NextU64(), out);
 }

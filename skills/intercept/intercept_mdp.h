@@ -116,6 +116,8 @@ class InterceptMdp {
 
   /// The noise-free model M(s, a): libsim's Step with every noise source off.
   void Successor(const State& s, int action, State* out) const;
+  /// Successor of actions first .. first + count - 1 at once (libsim's batched model).
+  void Successors(const State& s, int first, int count, State* out) const;
   /// The real transition: libsim's Step with noise, the world RNG seeded from *rng*.
   void Step(const State& s, int action, rl::Rng* rng, State* out) const;
   /// One cycle under any command; noise on iff `noise`.
@@ -154,6 +156,7 @@ class InterceptMdp {
 };
 
 static_assert(rl::Mdp<InterceptMdp>);
+static_assert(rl::BatchSuccessorMdp<InterceptMdp>);
 static_assert(MoveMdp<InterceptMdp>);
 static_assert(rl::ValueBoundMdp<InterceptMdp>);
 static_assert(ShortcutMdp<InterceptMdp>);

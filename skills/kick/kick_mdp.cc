@@ -102,12 +102,30 @@ void KickMdp::Transition(const State& s, const sim::Command& c, bool noise, uint
       StepMoveWorld(params_, &w, std::span<const sim::Command>(&c, 1), noise);
   out->ball = w.ball;
   out->player = w.players[0];
+  Finish(s, sim::KickModelOf(params_, s.player, s.ball), c, ev, noise, out);
+}
+
+void KickMdp::Successors(const State& s, int first, int count, State* out) const {
+  const std::span<sim::Command> commands = MoveCommandBuffer(count);
+  for (int i = 0; i < count; ++i) commands[i] = ActionCommand(s, first + i);
+  const sim::ModelBatch& batch =
+      MoveModelSuccessors(params_, s.player, nullptr, s.ball, s.t, commands);
+  const sim::KickModel kick = sim::KickModelOf(params_, s.player, s.ball);
+  for (int i = 0; i < count; ++i) {
+    out[i].ball = batch.BallOf(i);
+    batch.Actor(i, &out[i].player);
+    Finish(s, kick, commands[i], batch.Events(i), false, &out[i]);
+  }
+}
+
+void KickMdp::Finish(const State& s, const sim::KickModel& kick, const sim::Command& c,
+                     const sim::StepEvents& ev, bool noise, State* out) const {
   out->t = s.t + 1;
   out->kicked = ev.kicks > 0;
   out->u = ev.ball_vel_after_accel;
   out->success_observed = false;
   out->success_cost = 0.0;
-  out->kick_noise = out->kicked ? KickNoiseRadius(s, c) : 0.0;
+  out->kick_noise = out->kicked ? KickNoiseRadius(s, kick, c) : 0.0;
   if (out->kicked && IsSuccess(s, out->u)) {
     out->terminal = rl::Terminal::kSuccess;
     out->success_observed = IsSuccess(s, out->ball.vel / params_.ball_decay);
@@ -159,8 +177,12 @@ double KickMdp::ValueBound(const State& s) const {
 }
 
 double KickMdp::KickNoiseRadius(const State& s, const sim::Command& kick) const {
+  return KickNoiseRadius(s, sim::KickModelOf(params_, s.player, s.ball), kick);
+}
+
+double KickMdp::KickNoiseRadius(const State& s, const sim::KickModel& k,
+                                const sim::Command& kick) const {
   if (kick.type != sim::CommandType::kKick || s.player.type.kick_rand <= 0.0) return 0.0;
-  const sim::KickModel k = sim::KickModelOf(params_, s.player, s.ball);
   if (!k.kickable) return 0.0;
   const double power = std::clamp(kick.power, params_.minpower, params_.maxpower);
   return std::fabs(k.NoiseMax(s.player.type.kick_rand, power, params_.maxpower));

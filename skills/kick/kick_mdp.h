@@ -23,6 +23,7 @@
 #include "librl/rng.h"
 #include "libsim/command.h"
 #include "libsim/params.h"
+#include "libsim/step.h"
 #include "libsim/world_state.h"
 #include "skills/common/move_mdp.h"
 
@@ -132,6 +133,8 @@ class KickMdp {
 
   /// The noise-free model M(s, a): libsim's Step with every noise source off.
   void Successor(const State& s, int action, State* out) const;
+  /// Successor of actions first .. first + count - 1 at once (libsim's batched model).
+  void Successors(const State& s, int first, int count, State* out) const;
 
   /// The real transition: libsim's Step with noise, the world RNG seeded from *rng*.
   void Step(const State& s, int action, rl::Rng* rng, State* out) const;
@@ -187,6 +190,9 @@ class KickMdp {
   /// The maximum kick-noise radius max_rand of `command` from s (PHYSICS.md §5.6); 0 for
   /// anything but an effective kick.
   double KickNoiseRadius(const State& s, const sim::Command& command) const;
+  /// The same with the kick model of s already computed (sim::KickModelOf).
+  double KickNoiseRadius(const State& s, const sim::KickModel& kick,
+                         const sim::Command& command) const;
 
   /// The world of a state (one player, the ball, play_on), e.g. for logs.
   sim::WorldState ToWorld(const State& s) const;
@@ -201,6 +207,10 @@ class KickMdp {
  private:
   void Transition(const State& s, const sim::Command& c, bool noise, uint64_t seed,
                   State* out) const;
+  // The rest of a transition once out->ball and out->player hold the step's result: terminal
+  // tests, noise prices. `kick` is the kick model of s.
+  void Finish(const State& s, const sim::KickModel& kick, const sim::Command& c,
+              const sim::StepEvents& ev, bool noise, State* out) const;
   // P(S-) of the noisy version of model successor `next`: the ball displaced by kick noise of
   // radius <= kick_noise and motion noise of radius <= motion_noise (fixed quadrature).
   double NoisyFailureRisk(const State& next, double kick_noise, double motion_noise) const;
@@ -212,6 +222,7 @@ class KickMdp {
 };
 
 static_assert(rl::Mdp<KickMdp>);
+static_assert(rl::BatchSuccessorMdp<KickMdp>);
 static_assert(rl::MultiNetMdp<KickMdp>);
 static_assert(rl::TerminalCostMdp<KickMdp>);
 static_assert(rl::ValueBoundMdp<KickMdp>);

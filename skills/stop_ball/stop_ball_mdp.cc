@@ -95,6 +95,22 @@ void StopBallMdp::Transition(const State& s, const sim::Command& c, bool noise, 
   StepMoveWorld(params_, &w, std::span<const sim::Command>(&c, 1), noise);
   out->ball = w.ball;
   out->player = w.players[0];
+  Finish(s, c, noise, out);
+}
+
+void StopBallMdp::Successors(const State& s, int first, int count, State* out) const {
+  const std::span<sim::Command> commands = MoveCommandBuffer(count);
+  for (int i = 0; i < count; ++i) commands[i] = ActionCommand(s, first + i);
+  const sim::ModelBatch& batch =
+      MoveModelSuccessors(params_, s.player, nullptr, s.ball, s.t, commands);
+  for (int i = 0; i < count; ++i) {
+    out[i].ball = batch.BallOf(i);
+    batch.Actor(i, &out[i].player);
+    Finish(s, commands[i], false, &out[i]);
+  }
+}
+
+void StopBallMdp::Finish(const State& s, const sim::Command& c, bool noise, State* out) const {
   out->t = s.t + 1;
   out->success_cost = 0.0;
   out->failure_risk = 0.0;

@@ -108,6 +108,8 @@ class StopBallMdp {
   sim::Vec2 SettleVelocity(const State& s) const;
 
   void Successor(const State& s, int action, State* out) const;
+  /// Successor of actions first .. first + count - 1 at once (libsim's batched model).
+  void Successors(const State& s, int first, int count, State* out) const;
   void Step(const State& s, int action, rl::Rng* rng, State* out) const;
   void Apply(const State& s, const sim::Command& command, bool noise, uint64_t noise_seed,
              State* out) const;
@@ -140,6 +142,8 @@ class StopBallMdp {
  private:
   void Transition(const State& s, const sim::Command& c, bool noise, uint64_t seed,
                   State* out) const;
+  // The rest of a transition once out->ball and out->player hold the step's result.
+  void Finish(const State& s, const sim::Command& c, bool noise, State* out) const;
   // Noise pricing of the model successor `next` reached by `c` from `s`.
   void PriceNoise(const State& s, const sim::Command& c, State* next) const;
 
@@ -148,6 +152,7 @@ class StopBallMdp {
 };
 
 static_assert(MoveMdp<StopBallMdp>);
+static_assert(rl::BatchSuccessorMdp<StopBallMdp>);
 static_assert(rl::TerminalCostMdp<StopBallMdp>);
 static_assert(rl::FailureRiskMdp<StopBallMdp>);
 static_assert(ShortcutMdp<StopBallMdp>);
