@@ -171,12 +171,12 @@ void ColumnLayer(const double* w, const double* b, int n_in, int n_out, Activati
 
 // One layer over a tile of kForwardTile columns held unit-major (a[k * kForwardTile + j] is
 // unit k of column j): the same operations in the same order per column as ColumnLayer, with
-// the columns in the SIMD lanes. Compiled for AVX2 and for the baseline, chosen at run time;
-// lanes never interact and nothing is contracted (-ffp-contract=off), so both give the same
+// the columns in the SIMD lanes. Compiled for AVX-512, AVX2 and the baseline, chosen at run time;
+// lanes never interact and nothing is contracted (-ffp-contract=off), so all give the same
 // bits.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
     !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("avx2", "default")))
+__attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
 void TileLayer(const double* w, const double* b, int n_in, int n_out, Activation act,
                const double* a, double* z) {
@@ -228,24 +228,26 @@ void Net::ForwardInto(const Eigen::Ref<const Eigen::MatrixXd>& inputs, int n,
     double* y = a0.data() + static_cast<Eigen::Index>(j) * n_inputs;
     for (int i = 0; i < n_inputs; ++i) y[i] = x[i] > 0.0 ? pos[i] * x[i] : neg[i] * x[i];
   }
-  // Full tiles of kForwardTile columns go through the tiled pass (columns in SIMD lanes), the
-  // rest column by column; both do the same operations per column, so a column's output does
-  // not depend on the batch it is in.
+  // Tiles of kForwardTile columns go through the tiled pass (columns in SIMD lanes; a last,
+  // partial tile of at least two columns is padded with zero columns whose results are
+  // dropped), a single remaining column through the column pass. Both do the same operations
+  // per column, so a column's output does not depend on the batch it is in.
   const int widest = *std::max_element(sizes_.begin(), sizes_.end());
-  const int tiled = widest <= kMaxTileUnits ? n - n % kForwardTile : 0;
   constexpr int T = kForwardTile;
+  const int tiled = widest > kMaxTileUnits ? 0 : (n % T >= 2 ? n : n - n % T);
   alignas(64) double tile_in[kMaxTileUnits * T];
   alignas(64) double tile_out[kMaxTileUnits * T];
   for (int j0 = 0; j0 < tiled; j0 += T) {
+    const int cols = std::min(T, tiled - j0);
     for (int k = 0; k < n_inputs; ++k) {
-      for (int j = 0; j < T; ++j) tile_in[k * T + j] = a0(k, j0 + j);
+      for (int j = 0; j < T; ++j) tile_in[k * T + j] = j < cols ? a0(k, j0 + j) : 0.0;
     }
     for (int l = 0; l < num_layers(); ++l) {
       const int n_out = sizes_[l + 1];
       TileLayer(params_.data() + weight_offset_[l], params_.data() + bias_offset_[l], sizes_[l],
                 n_out, activations_[l], tile_in, tile_out);
       Eigen::MatrixXd& act = ws->act_[l + 1];
-      for (int j = 0; j < T; ++j) {
+      for (int j = 0; j < cols; ++j) {
         for (int i = 0; i < n_out; ++i) act(i, j0 + j) = tile_out[i * T + j];
       }
       std::copy(tile_out, tile_out + n_out * T, tile_in);

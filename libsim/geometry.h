@@ -6,6 +6,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numbers>
 
 namespace stormer::sim {
@@ -86,5 +88,46 @@ inline constexpr double kGoalAreaLength = 5.5;
 inline constexpr double kGoalAreaHalfWidth = 9.16;
 inline constexpr double kCentreCircleRadius = 9.15;
 inline constexpr double kCornerKickMargin = 1.0;
+
+/// A one-entry memo of Vec2::Th and of the rotation's cos/sin, for loops over many states
+/// that mostly share a direction (the candidates of one decision: every turn and kick leaves
+/// the player where he is). Results are exactly Th() and Rotated(): keys are compared by their
+/// bits (atan2 tells +0 from -0). One object per thread.
+class TrigMemo {
+ public:
+  /// v.Th().
+  double Th(Vec2 v) {
+    if (!th_valid_ || !SameBits(v.x, th_key_.x) || !SameBits(v.y, th_key_.y)) {
+      th_key_ = v;
+      th_ = v.Th();
+      th_valid_ = true;
+    }
+    return th_;
+  }
+  /// v.Rotated(rad).
+  Vec2 Rotated(Vec2 v, double rad) {
+    if (!rot_valid_ || !SameBits(rad, rot_key_)) {
+      rot_key_ = rad;
+      c_ = std::cos(rad);
+      s_ = std::sin(rad);
+      rot_valid_ = true;
+    }
+    return {v.x * c_ - v.y * s_, v.x * s_ + v.y * c_};
+  }
+
+ private:
+  static bool SameBits(double a, double b) {
+    uint64_t x, y;
+    std::memcpy(&x, &a, sizeof x);
+    std::memcpy(&y, &b, sizeof y);
+    return x == y;
+  }
+  Vec2 th_key_;
+  double th_ = 0.0;
+  bool th_valid_ = false;
+  double rot_key_ = 0.0;
+  double c_ = 1.0, s_ = 0.0;
+  bool rot_valid_ = false;
+};
 
 }  // namespace stormer::sim

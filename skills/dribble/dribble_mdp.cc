@@ -114,12 +114,13 @@ void DribbleMdp::Step(const State& s, int action, rl::Rng* rng, State* out) cons
 }
 
 void DribbleMdp::Features(const State& s, double* out) const {
+  thread_local sim::TrigMemo trig;  // the candidates of a decision mostly share the frame
   const sim::Vec2 to = s.target - s.player.pos;
-  const double frame = to.R2() > 0.0 ? to.Th() : 0.0;
+  const double frame = to.R2() > 0.0 ? trig.Th(to) : 0.0;
   double angle = sim::NormalizeAngle(frame - s.player.body);  // target relative to the body
-  sim::Vec2 own = s.player.vel.Rotated(-frame);
-  sim::Vec2 ball = (s.ball.pos - s.player.pos).Rotated(-frame);
-  sim::Vec2 ball_vel = s.ball.vel.Rotated(-frame);
+  sim::Vec2 own = trig.Rotated(s.player.vel, -frame);
+  sim::Vec2 ball = trig.Rotated(s.ball.pos - s.player.pos, -frame);
+  sim::Vec2 ball_vel = trig.Rotated(s.ball.vel, -frame);
   if (angle < 0.0) {
     angle = -angle;
     own.y = -own.y;

@@ -137,12 +137,13 @@ void InterceptMdp::Step(const State& s, int action, rl::Rng* rng, State* out) co
 }
 
 void InterceptMdp::Features(const State& s, double* out) const {
+  thread_local sim::TrigMemo trig;  // the candidates of a decision mostly share to_ball
   const sim::Vec2 to_ball = s.ball.pos - s.player.pos;
-  const double dir = to_ball.Th();  // direction player -> ball
+  const double dir = trig.Th(to_ball);  // direction player -> ball
   double rel = sim::NormalizeAngle(s.player.body - dir);
   // The frame whose x axis points from the ball to the player: direction dir + pi.
-  sim::Vec2 pv = s.player.vel.Rotated(-(dir + sim::kPi));
-  sim::Vec2 bv = s.ball.vel.Rotated(-(dir + sim::kPi));
+  sim::Vec2 pv = trig.Rotated(s.player.vel, -(dir + sim::kPi));
+  sim::Vec2 bv = trig.Rotated(s.ball.vel, -(dir + sim::kPi));
   if (rel < 0.0) {
     rel = -rel;
     pv.y = -pv.y;
