@@ -4,7 +4,8 @@
 //   (--test-set, default 1): scoring rate, n, Wilson 95 % interval, mean cycles, McNemar p
 //   against greedy, the paper's figures; a few episodes per policy as .rcg logs (--rcg-dir).
 // - `--sim` times the simulator (cycles per second for one player and the ball, a noisy 2v2
-//   world on one thread, and a batch of 2v2 worlds on all cores); the default task.
+//   world on one thread, and a batch of 2v2 worlds on all cores) and the learned kick,
+//   intercept and dribble decisions per second on one core (rows decide-kick, ...).
 // - `--skill NAME|all` evaluates a move's shipped nets (data/nets/<task>-<preset>.net) against
 //   its hand-coded baseline on held-out starts (--test-set, default 1), per variant and preset
 //   (skills/common/skill_bench.h); `--variants 2.5,3.0 --presets v19` subsets.
@@ -81,7 +82,9 @@ int main(int argc, char** argv) {
   skills::TrainBenchSettings train_bench;
   app.add_flag("--tactics", tactics_rows,
                "2v1 and 2v2: greedy, PPQ and learned policies on held-out episodes (default task)");
-  app.add_flag("--sim", sim, "measure simulator cycles per second");
+  app.add_flag(
+      "--sim", sim,
+      "measure simulator cycles per second and kick/intercept/dribble decisions per second");
   app.add_option("--skill", skill, "evaluate a learned skill against its baseline, or all")
       ->check(CLI::IsMember(choices));
   app.add_option("--train", train, "time learning a skill from a fresh net, or all")
@@ -89,7 +92,8 @@ int main(int argc, char** argv) {
   app.add_option("--decide", decide,
                  "time a learned skill's decisions per second on one core, or all")
       ->check(CLI::IsMember(choices));
-  app.add_option("--decide-seconds", decide_seconds, "--decide: decision time measured per row")
+  app.add_option("--decide-seconds", decide_seconds,
+                 "--decide, --sim: decision time measured per row")
       ->check(apps::FiniteRange(0.001, 3600.0))
       ->capture_default_str();
   app.add_flag("--json", json, "print one JSON array of result rows");
@@ -211,6 +215,25 @@ int main(int argc, char** argv) {
           std::printf("%-16s %8d %14.0f %16.4g\n", r.task.c_str(), r.threads, r.cycles,
                       r.cycles_per_s);
         }
+      }
+      // Full skill decisions from real world states, where lookahead spends the simulator's
+      // model: one row per skill (the kick's speed classes summed), one core, the shipped nets.
+      std::vector<skills::DecideRow> sim_decide;
+      omp_set_num_threads(1);
+      for (const char* name : {"kick", "intercept", "dribble"}) {
+        std::vector<std::string> notes;
+        skills::SkillBenchSettings one = bench;
+        one.presets = {preset};
+        const std::vector<skills::DecideRow> parts =
+            skills::RunDecideBenchmark(*skills::FindSkill(name), one, decide_seconds, &notes);
+        for (const std::string& note : notes) std::fprintf(stderr, "benchmark: %s\n", note.c_str());
+        sim_decide.push_back(skills::SumDecideRows(std::string("decide-") + name, parts));
+      }
+      omp_set_num_threads(settings.threads > 0 ? settings.threads : omp_get_num_procs());
+      if (json) {
+        for (const skills::DecideRow& r : sim_decide) rows.push_back(skills::DecideRowJson(r));
+      } else {
+        std::printf("\n%s", skills::DecideTable(sim_decide).c_str());
       }
     }
     for (const skills::SkillDef* def : bench_skills) {

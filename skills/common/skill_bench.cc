@@ -116,4 +116,16 @@ std::string DecideTable(const std::vector<DecideRow>& rows) {
   return out;
 }
 
+DecideRow SumDecideRows(const std::string& task, const std::vector<DecideRow>& rows) {
+  DecideRow sum;
+  sum.task = task;
+  if (!rows.empty()) sum.preset = rows.front().preset;
+  for (const DecideRow& r : rows) {
+    sum.decisions += r.decisions;
+    sum.seconds += r.seconds;
+  }
+  sum.decisions_per_s = sum.seconds > 0.0 ? sum.decisions / sum.seconds : 0.0;
+  return sum;
+}
+
 }  // namespace stormer::skills

@@ -131,6 +131,10 @@ nlohmann::ordered_json DecideRowJson(const DecideRow& row);
 /// The rows as a text table with a header line.
 std::string DecideTable(const std::vector<DecideRow>& rows);
 
+/// One row named `task` for several (e.g. the kick's speed classes): their decisions over their
+/// total time. The preset is the first row's.
+DecideRow SumDecideRows(const std::string& task, const std::vector<DecideRow>& rows);
+
 /// Settings of a skill benchmark.
 struct SkillBenchSettings {
   std::vector<std::string> variants;                    // empty = the skill's benchmark variants
