@@ -14,10 +14,29 @@ namespace {
 
 constexpr StepOptions kModel{.noise = false, .referee = false};
 
-// The other players' successors of a cycle in which nobody but the actor acts: Step's B1 tick,
-// motion and B4 for player i, without command (PHYSICS.md §3).
-void IdlePlayerCycle(const Params& p, Vec2 wind, double wind_rand, Rng* rng, Player* pl) {
+// True iff the fast path can step a player other than the actor under `c`: a command that
+// touches neither the ball nor anyone else.
+bool OtherCommandIsFast(const Player& pl, const Command& c) {
+  if (c.turn_neck) return false;
+  if (pl.tackle_cycles_left > 0) return c.type == CommandType::kNone;
+  return c.type == CommandType::kNone || c.type == CommandType::kDash ||
+         c.type == CommandType::kTurn;
+}
+
+// One player's cycle under a none, dash or turn command, as Step runs it (intake, the dash at
+// B1 and the lock tick, motion, B4; PHYSICS.md §3).
+void PlayerCycle(const Params& p, Vec2 wind, double wind_rand, Rng* rng, const Command& c,
+                 Player* pl) {
   BeginCycle(pl);
+  const bool locked = pl->tackle_cycles_left > 0;
+  if (!locked && c.type == CommandType::kTurn) {
+    pl->counts.turn++;
+    pl->body_pending = TurnedBody(p, kModel, rng, *pl, c.dir);
+  }
+  if (!locked && c.type == CommandType::kDash) {
+    pl->counts.dash++;
+    ApplyDash(p, kModel, rng, pl, PendingDash{ClampLeg(p, c.left), ClampLeg(p, c.right)});
+  }
   if (pl->tackle_cycles_left > 0) pl->tackle_cycles_left--;
   MovePlayer(p, kModel, wind, wind_rand, rng, pl);
   UpdateStamina(p, pl);
@@ -51,14 +70,13 @@ void ModelBatch::Fallback(const Params& params, const WorldState& state, int c,
   }
   WorldState& w = fallback_worlds_[f];
   w = state;
-  commands_.assign(w.num_players, Command{});
   commands_[actor_] = command;
   fallback_events_[f] = Step(params, &w, commands_, kModel);
   fallback_[c] = f;
 }
 
 void ModelBatch::Compute(const Params& p, const WorldState& s, int actor,
-                         std::span<const Command> candidates) {
+                         std::span<const Command> candidates, std::span<const Command> others) {
   if (actor < 0 || actor >= s.num_players) {
     throw std::out_of_range("ModelBatch: actor " + std::to_string(actor) + " is not one of the " +
                             std::to_string(s.num_players) + " players");
@@ -72,6 +90,12 @@ void ModelBatch::Compute(const Params& p, const WorldState& s, int actor,
   // with nobody holding the ball and the actor free to act.
   all_fallback_ = s.mode != PlayMode::kPlayOn || s.referee.holder >= 0 ||
                   s.players[actor].tackle_cycles_left > 0;
+  commands_.assign(s.num_players, Command{});
+  for (int i = 0; i < s.num_players && i < static_cast<int>(others.size()); ++i) {
+    if (i == actor) continue;
+    commands_[i] = others[i];
+    if (!OtherCommandIsFast(s.players[i], others[i])) all_fallback_ = true;
+  }
   const double wind_rand = p.wind_none ? 0.0 : s.wind_rand;
   const Vec2 wind = p.wind_none ? Vec2{} : s.wind;
   Rng rng = s.rng;  // the fast path draws nothing with noise off; a copy guards the state
@@ -82,7 +106,8 @@ void ModelBatch::Compute(const Params& p, const WorldState& s, int actor,
     idle_.cycle++;
     idle_.time++;
     for (int i = 0; i < s.num_players; ++i) {
-      IdlePlayerCycle(p, wind, wind_rand, &rng, &idle_.players[i]);
+      PlayerCycle(p, wind, wind_rand, &rng, i == actor ? Command{} : commands_[i],
+                  &idle_.players[i]);
     }
     idle_ball_ = s.ball;
     idle_ball_post_ = MoveBall(p, kModel, wind, wind_rand, &rng, &idle_ball_, &idle_ball_u_);

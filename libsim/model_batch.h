@@ -4,7 +4,7 @@
 //
 // ModelBatch::Compute(params, state, actor, candidates) gives, for every candidate c, exactly
 // the world that
-//     WorldState w = state;  commands[actor] = candidates[c] (everybody else: none);
+//     WorldState w = state;  commands = others;  commands[actor] = candidates[c];
 //     Step(params, &w, commands, {.noise = false, .referee = false});
 // gives (same StateHash, same StepEvents), without a world copy per candidate. What does not
 // depend on the candidate is computed once: the other players' and the idle ball's motion, the
@@ -16,8 +16,9 @@
 // The fast path uses the very pieces Step uses (step_kernels.h), in Step's order. A candidate
 // the fast path does not cover is stepped by the scalar Step instead, so the result never
 // depends on the fast path's coverage: a mode other than play_on, a goalie holding the ball, an
-// actor in a tackle lock, a command other than none/kick/dash/turn or with a neck turn, any two
-// objects overlapping after the motion (the collision resolver), a goal-post collision.
+// actor in a tackle lock, a command other than none/kick/dash/turn or with a neck turn (for the
+// others: other than none/dash/turn), any two objects overlapping after the motion (the
+// collision resolver), a goal-post collision.
 #pragma once
 
 #include <cstdint>
@@ -35,11 +36,12 @@ namespace stormer::sim {
 /// the number of candidates (or of fallbacks) grows.
 class ModelBatch {
  public:
-  /// Computes the successors of `state` under each candidate command of player `actor`.
-  /// `params` and `state` are only read during the call. Throws std::out_of_range for an actor
-  /// that is not a live player.
+  /// Computes the successors of `state` under each candidate command of player `actor`, every
+  /// other player i issuing others[i] (none where `others` is shorter; others[actor] is
+  /// ignored). `params` and `state` are only read during the call. Throws std::out_of_range
+  /// for an actor that is not a live player.
   void Compute(const Params& params, const WorldState& state, int actor,
-               std::span<const Command> candidates);
+               std::span<const Command> candidates, std::span<const Command> others = {});
 
   /// Number of candidates of the last Compute.
   int size() const { return n_; }
@@ -85,7 +87,7 @@ class ModelBatch {
   std::vector<int> fallback_;                // index into fallback_worlds_, or -1
   std::vector<WorldState> fallback_worlds_;  // the first num_fallbacks_ are valid
   std::vector<StepEvents> fallback_events_;
-  std::vector<Command> commands_;  // scratch command span for the scalar Step
+  std::vector<Command> commands_;  // the others' commands, the actor's slot set per fallback
 };
 
 }  // namespace stormer::sim

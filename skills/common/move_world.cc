@@ -24,10 +24,14 @@ sim::WorldState& MoveScratchWorld(const sim::Player& player, const sim::Player* 
 
 const sim::ModelBatch& MoveModelSuccessors(const sim::Params& params, const sim::Player& player,
                                            const sim::Player* second, const sim::Ball& ball, int t,
-                                           std::span<const sim::Command> commands) {
+                                           std::span<const sim::Command> commands,
+                                           const sim::Command* second_command) {
   thread_local sim::ModelBatch batch;
   const sim::WorldState& w = MoveScratchWorld(player, second, ball, t, false, 0);
-  batch.Compute(params, w, 0, commands);
+  sim::Command others[2];
+  const int n_others = second != nullptr && second_command != nullptr ? 2 : 0;
+  if (n_others == 2) others[1] = *second_command;
+  batch.Compute(params, w, 0, commands, std::span<const sim::Command>(others, n_others));
   return batch;
 }
 

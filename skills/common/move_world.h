@@ -29,11 +29,13 @@ sim::WorldState& MoveScratchWorld(const sim::Player& player, const sim::Player* 
 
 /// The calling thread's batched noise-free model successors of the move world (as
 /// MoveScratchWorld builds it, noise off) under `commands` of the player (index 0; the second
-/// player, if any, does nothing): sim::ModelBatch, candidate i = commands[i]. Valid until the
-/// next call on this thread. Bit-identical to stepping MoveScratchWorld with StepMoveWorld.
+/// player, if any, issues `second_command`, or nothing if null): sim::ModelBatch, candidate i =
+/// commands[i]. Valid until the next call on this thread. Bit-identical to stepping
+/// MoveScratchWorld with StepMoveWorld.
 const sim::ModelBatch& MoveModelSuccessors(const sim::Params& params, const sim::Player& player,
                                            const sim::Player* second, const sim::Ball& ball, int t,
-                                           std::span<const sim::Command> commands);
+                                           std::span<const sim::Command> commands,
+                                           const sim::Command* second_command = nullptr);
 
 /// The calling thread's buffer of `n` commands for MoveModelSuccessors (reused: no allocation
 /// once large enough).

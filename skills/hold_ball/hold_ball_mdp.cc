@@ -88,6 +88,26 @@ void HoldBallMdp::Apply(const State& s, const sim::Command& command, bool noise,
   out->ball = w.ball;
   out->player = w.players[0];
   out->opponent = w.players[1];
+  Finish(s, sim::KickModelOf(params_, s.player, s.ball), command, noise, out);
+}
+
+void HoldBallMdp::Successors(const State& s, int first, int count, State* out) const {
+  const std::span<sim::Command> commands = MoveCommandBuffer(count);
+  for (int i = 0; i < count; ++i) commands[i] = ActionCommand(s, first + i);
+  const sim::Command chaser = ChaserCommand(params_, s.opponent, s.ball, settings_.chaser);
+  const sim::ModelBatch& batch =
+      MoveModelSuccessors(params_, s.player, &s.opponent, s.ball, s.t, commands, &chaser);
+  const sim::KickModel kick = sim::KickModelOf(params_, s.player, s.ball);
+  for (int i = 0; i < count; ++i) {
+    out[i].ball = batch.BallOf(i);
+    batch.Actor(i, &out[i].player);
+    batch.PlayerOf(i, 1, &out[i].opponent);
+    Finish(s, kick, commands[i], false, &out[i]);
+  }
+}
+
+void HoldBallMdp::Finish(const State& s, const sim::KickModel& kick, const sim::Command& command,
+                         bool noise, State* out) const {
   out->t = s.t + 1;
   out->failure_risk = 0.0;
   if (Lost(out->ball.pos, out->player, out->opponent)) {
@@ -97,14 +117,14 @@ void HoldBallMdp::Apply(const State& s, const sim::Command& command, bool noise,
     // Also the last step: a model successor that survives to t_max is S+ only if the noise of
     // that step does not lose the ball (without this the final command gambles: measured, 28 of
     // 68 failures on 200 starts came on the last step).
-    if (!noise && settings_.failure_risk) PriceNoise(s, command, out);
+    if (!noise && settings_.failure_risk) PriceNoise(s, kick, command, out);
   }
 }
 
-void HoldBallMdp::PriceNoise(const State& s, const sim::Command& c, State* next) const {
+void HoldBallMdp::PriceNoise(const State& s, const sim::KickModel& k, const sim::Command& c,
+                             State* next) const {
   double kick_noise = 0.0;
   if (c.type == sim::CommandType::kKick && s.player.type.kick_rand > 0.0) {
-    const sim::KickModel k = sim::KickModelOf(params_, s.player, s.ball);
     if (k.kickable) {
       const double power = std::clamp(c.power, params_.minpower, params_.maxpower);
       kick_noise = std::fabs(k.NoiseMax(s.player.type.kick_rand, power, params_.maxpower));

@@ -38,6 +38,7 @@
 #include "librl/rng.h"
 #include "libsim/command.h"
 #include "libsim/params.h"
+#include "libsim/step.h"
 #include "libsim/world_state.h"
 #include "skills/common/move_mdp.h"
 #include "skills/hold_ball/chaser.h"
@@ -103,6 +104,8 @@ class HoldBallMdp {
   sim::Command KickForDeparture(const State& s, sim::Vec2 u) const;
   sim::Command ActionCommand(const State& s, int action) const;
   void Successor(const State& s, int action, State* out) const;
+  /// Successor of actions first .. first + count - 1 at once (libsim's batched model).
+  void Successors(const State& s, int first, int count, State* out) const;
   void Step(const State& s, int action, rl::Rng* rng, State* out) const;
   /// One cycle: the holder executes `command`, the opponent its chaser command of s.
   void Apply(const State& s, const sim::Command& command, bool noise, uint64_t noise_seed,
@@ -135,13 +138,19 @@ class HoldBallMdp {
   const HoldBallMdpSettings& settings() const { return settings_; }
 
  private:
-  void PriceNoise(const State& s, const sim::Command& c, State* next) const;
+  void PriceNoise(const State& s, const sim::KickModel& kick, const sim::Command& c,
+                  State* next) const;
+  // The rest of a transition once out->ball, out->player and out->opponent hold the step's
+  // result: terminal tests and the noise price. `kick` is the kick model of s.
+  void Finish(const State& s, const sim::KickModel& kick, const sim::Command& command, bool noise,
+              State* out) const;
 
   sim::Params params_;
   HoldBallMdpSettings settings_;
 };
 
 static_assert(MoveMdp<HoldBallMdp>);
+static_assert(rl::BatchSuccessorMdp<HoldBallMdp>);
 static_assert(rl::FailureRiskMdp<HoldBallMdp>);
 static_assert(rl::TerminalCostMdp<HoldBallMdp>);
 

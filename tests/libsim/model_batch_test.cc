@@ -135,12 +135,24 @@ TEST(ModelBatch, EqualsScalarStepOn100000RandomStatesAndCommands) {
     for (int a = 0; a < 5; ++a) commands.push_back(Command::Turn(-180.0 + 90.0 * a));
     for (int a = 0; a < 5; ++a) commands.push_back(Command::Dash(-100.0 + 50.0 * a));
     while (commands.size() < 50) commands.push_back(RandomCommand(&rng));
-    batch.Compute(params, s, actor, commands);
+    // The other players: mostly none, a dash or a turn (the fast path), sometimes anything;
+    // sometimes fewer commands than players.
+    std::vector<Command> others;
+    const int given = rng.Uniform01() < 0.2 ? 0 : s.num_players;
+    for (int i = 0; i < given; ++i) {
+      const double u = rng.Uniform01();
+      others.push_back(u < 0.3   ? Command::None()
+                       : u < 0.6 ? Command::Dash(rng.Uniform(-100, 100))
+                       : u < 0.9 ? Command::Turn(rng.Uniform(-180, 180))
+                                 : RandomCommand(&rng));
+    }
+    batch.Compute(params, s, actor, commands, others);
     ASSERT_EQ(batch.size(), 50);
     std::vector<Command> step_commands(s.num_players);
     for (int c = 0; c < batch.size(); ++c) {
       WorldState scalar = s;
       step_commands.assign(s.num_players, Command{});
+      for (int i = 0; i < static_cast<int>(others.size()); ++i) step_commands[i] = others[i];
       step_commands[actor] = commands[c];
       const StepEvents ev =
           Step(params, &scalar, step_commands, {.noise = false, .referee = false});
