@@ -203,12 +203,16 @@ struct MotionModel {
 // bounding box of the segment, grown by R, misses every post centre. (Conservative: true sends
 // the object through the exact post test.)
 inline bool NearPosts(const Params& p, Vec2 pos, Vec2 vel, double R) {
-  const double x_lo = std::fmin(pos.x, pos.x + vel.x) - R;
-  const double x_hi = std::fmax(pos.x, pos.x + vel.x) + R;
+  // Plain comparisons rather than std::fmin/fmax (library calls without -ffinite-math-only);
+  // only the order of the bounds matters here, not the sign of a zero.
+  const double x_end = pos.x + vel.x;
+  const double x_lo = (x_end < pos.x ? x_end : pos.x) - R;
+  const double x_hi = (x_end > pos.x ? x_end : pos.x) + R;
   if (!(x_hi >= kPostX || x_lo <= -kPostX)) return false;
   const double post_y = 0.5 * p.goal_width + kGoalPostRadius;
-  const double y_lo = std::fmin(pos.y, pos.y + vel.y) - R;
-  const double y_hi = std::fmax(pos.y, pos.y + vel.y) + R;
+  const double y_end = pos.y + vel.y;
+  const double y_lo = (y_end < pos.y ? y_end : pos.y) - R;
+  const double y_hi = (y_end > pos.y ? y_end : pos.y) + R;
   return (y_lo <= post_y && y_hi >= post_y) || (y_lo <= -post_y && y_hi >= -post_y);
 }
 
