@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <span>
 
 #include "libsim/geometry.h"
@@ -53,6 +54,13 @@ KickMdp::KickMdp(const sim::Params& params, const KickMdpSettings& settings)
     dp *= player_decay;
   }
   if (settings_.clear_cycles > 8) settings_.clear_cycles = 8;
+  // The tangent test of IsSuccess, for tolerances where tan is well conditioned; otherwise an
+  // empty "certainly inside" range and no "certainly outside" one send every case to atan2.
+  const double tol = settings_.angle_tolerance_deg;
+  const double tan_tol = std::tan(sim::Deg2Rad(tol));
+  const bool usable = tol > 0.0 && tol < 80.0;
+  tan_inside_ = usable ? tan_tol * (1.0 - 1e-9) : -1.0;
+  tan_outside_ = usable ? tan_tol * (1.0 + 1e-9) : std::numeric_limits<double>::infinity();
 }
 
 KickState KickMdp::Reset(uint64_t seed) const {
@@ -85,7 +93,15 @@ double KickMdp::RelativeDistance(const State& s) const {
 
 bool KickMdp::IsSuccess(const State& s, sim::Vec2 u) const {
   if (std::fabs(u.R() - settings_.target_speed) > settings_.speed_tolerance) return false;
-  if (std::fabs(u.Th()) > sim::Deg2Rad(settings_.angle_tolerance_deg)) return false;
+  // |angle(u)| <= tolerance, decided by |u.y| / u.x against tan(tolerance) where that is
+  // certain (a relative margin of 1e-9, far beyond the rounding of atan2 and tan), by atan2
+  // itself only in the margin: the same answer as the atan2 test, mostly without the atan2.
+  const double ay = std::fabs(u.y);
+  const bool inside = u.x > 0.0 && ay <= tan_inside_ * u.x;
+  if (!inside) {
+    if (ay > tan_outside_ * u.x) return false;
+    if (std::fabs(u.Th()) > sim::Deg2Rad(settings_.angle_tolerance_deg)) return false;
+  }
   const double clear = s.player.type.player_size + params_.ball_size + settings_.clear_margin;
   for (int k = 0; k < settings_.clear_cycles; ++k) {
     const sim::Vec2 b = s.ball.pos + u * speed_decay_sums_[k];

@@ -219,6 +219,8 @@ class KickMdp {
   KickMdpSettings settings_;
   double speed_decay_sums_[8];  // 1 + d + ... + d^(k-1), k = 1..clear_cycles (ball)
   double player_decay_sums_[8];
+  double tan_inside_ = 0.0;   // tan(angle tolerance) (1 - 1e-9): |u.y| <= this u.x is inside
+  double tan_outside_ = 0.0;  // tan(angle tolerance) (1 + 1e-9): |u.y| > this u.x is outside
 };
 
 static_assert(rl::Mdp<KickMdp>);

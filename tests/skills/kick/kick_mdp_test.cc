@@ -112,6 +112,41 @@ TEST(KickMdpTest, SuccessNeedsSpeedAngleAndAClearPath) {
   EXPECT_TRUE(slow.IsSuccess(behind, {0.5, 0.0}));
 }
 
+// IsSuccess decides the angle by a tangent test where it is certain and by atan2 only near
+// the tolerance: the answers are those of the plain atan2 test, at the boundary itself too
+// (directions a few ulps either side of 5 degrees), in every quadrant and for other
+// tolerances.
+TEST(KickMdpTest, SuccessAngleTestEqualsTheAtan2Test) {
+  for (const double tol : {5.0, 0.5, 30.0, 85.0}) {
+    KickMdpSettings set;
+    set.target_speed = 2.5;
+    set.angle_tolerance_deg = tol;
+    const KickMdp mdp(sim::Params{}, set);
+    KickState s = Ahead(mdp);
+    s.player.pos = {-5.0, 0.0};  // far behind the ball: every forward path is clear
+    rl::Rng rng(17, static_cast<uint64_t>(tol * 10));
+    int checked = 0;
+    for (int i = 0; i < 200000; ++i) {
+      double angle = sim::Deg2Rad(tol);
+      if (i % 4 == 0) {
+        angle = rng.Uniform(-sim::kPi, sim::kPi);
+      } else {
+        for (int k = static_cast<int>(rng.Uniform() * 8); k > 0; --k) {
+          angle = std::nextafter(angle, i % 4 == 1 ? 0.0 : 4.0);
+        }
+        angle *= i % 8 < 4 ? 1.0 : -1.0;
+      }
+      const sim::Vec2 u = sim::Vec2::Polar(rng.Uniform(2.41, 2.59), angle);
+      const bool reference = std::fabs(u.R() - 2.5) <= set.speed_tolerance &&
+                             !(std::fabs(u.Th()) > sim::Deg2Rad(tol)) && (u.x > 0.0 || tol >= 90.0);
+      if (u.x <= 0.0) continue;  // backwards: the clear-path test also decides
+      ASSERT_EQ(mdp.IsSuccess(s, u), reference) << "tol " << tol << " angle " << angle;
+      ++checked;
+    }
+    EXPECT_GT(checked, 100000);
+  }
+}
+
 TEST(KickMdpTest, TransitionsClassifyLostBallAndSuccess) {
   const KickMdp mdp = Mdp(2.5);
   const KickState s = Ahead(mdp);
