@@ -108,23 +108,27 @@ class Lookahead {
     const bool noisy = settings_.noisy_samples > 0;
     const bool parallel = candidates >= settings_.min_parallel_candidates && !omp_in_parallel();
     // Model successors of an MDP that batches them: one call per thread over a contiguous
-    // range of actions (the same ranges as the static schedule below).
+    // range of actions (the same ranges as the static schedule below). Without parallelism no
+    // OpenMP region is entered at all (even a one-thread region costs a team start).
     bool batched = false;
     if constexpr (BatchSuccessorMdp<M>) {
       if (!noisy) {
         batched = true;
-#pragma omp parallel if (parallel)
-        {
-          const int threads = omp_get_num_threads();
-          const int id = omp_get_thread_num();
-          const int begin = static_cast<int>(static_cast<int64_t>(actions) * id / threads);
-          const int end = static_cast<int>(static_cast<int64_t>(actions) * (id + 1) / threads);
-          if (end > begin) mdp_->Successors(s, begin, end - begin, successors_.data() + begin);
+        if (parallel) {
+#pragma omp parallel
+          {
+            const int threads = omp_get_num_threads();
+            const int id = omp_get_thread_num();
+            const int begin = static_cast<int>(static_cast<int64_t>(actions) * id / threads);
+            const int end = static_cast<int>(static_cast<int64_t>(actions) * (id + 1) / threads);
+            if (end > begin) mdp_->Successors(s, begin, end - begin, successors_.data() + begin);
+          }
+        } else {
+          mdp_->Successors(s, 0, actions, successors_.data());
         }
       }
     }
-#pragma omp parallel for schedule(static) if (parallel)
-    for (int c = 0; c < candidates; ++c) {
+    auto candidate = [&](int c) {
       const int a = c / k;
       State& out = successors_[c];
       if (noisy) {
@@ -145,6 +149,12 @@ class Lookahead {
         net_index_[c] = -1;
         value_[c] = TerminalCostOf(*mdp_, out, terminal_[c]);
       }
+    };
+    if (parallel) {
+#pragma omp parallel for schedule(static)
+      for (int c = 0; c < candidates; ++c) candidate(c);
+    } else {
+      for (int c = 0; c < candidates; ++c) candidate(c);
     }
     model_calls_ += candidates;
     // One batched forward pass per net over its candidates, in candidate order.
