@@ -51,4 +51,22 @@ const NoisePairTable& NoisePairPoints() {
   return table;
 }
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+int NoisePairPointsOutsideRing(double cx, double cy, double a, double b, double lo, double hi) {
+  const NoisePairTable& t = NoisePairPoints();
+  const double lo2 = lo * lo;
+  const double hi2 = hi * hi;
+  int outside = 0;
+  for (int j = 0; j < kNoisePairPoints; ++j) {
+    const double x = cx + a * t.kx[j] + b * t.mx[j];
+    const double y = cy + a * t.ky[j] + b * t.my[j];
+    const double d2 = x * x + y * y;
+    outside += (d2 < lo2) | (d2 > hi2);
+  }
+  return outside;
+}
+
 }  // namespace stormer::skills

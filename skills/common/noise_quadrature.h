@@ -34,4 +34,11 @@ struct NoisePairTable {
 };
 const NoisePairTable& NoisePairPoints();
 
+/// The number of the 64 points of NoisePairPoints for which
+///   x = c.x + a * kx + b * mx,  y = c.y + a * ky + b * my  (in this order of operations)
+/// lies outside the ring lo <= |(x, y)| <= hi, i.e. x^2 + y^2 < lo^2 or > hi^2: a ball at c
+/// displaced by noise of radii a and b leaves a ring. Vectorised over the points (AVX-512,
+/// AVX2 or the baseline, chosen at run time; the same bits in every case).
+int NoisePairPointsOutsideRing(double cx, double cy, double a, double b, double lo, double hi);
+
 }  // namespace stormer::skills

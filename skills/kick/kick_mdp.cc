@@ -169,14 +169,7 @@ double KickMdp::NoisyFailureRisk(const State& next, double kick_noise, double mo
   if (d - reach >= d_lo && d + reach <= d_hi) return 0.0;
   // The noise moves the ball's position by the kick's noise plus the motion noise (both are
   // added to the velocity before the ball moves); the player's position is unaffected.
-  const NoisePairTable& t = NoisePairPoints();
-  int fails = 0;
-  for (int j = 0; j < kNoisePairPoints; ++j) {
-    const double x = rel.x + kick_noise * t.kx[j] + motion_noise * t.mx[j];
-    const double y = rel.y + kick_noise * t.ky[j] + motion_noise * t.my[j];
-    const double d2 = x * x + y * y;
-    if (d2 < d_lo * d_lo || d2 > d_hi * d_hi) ++fails;
-  }
+  const int fails = NoisePairPointsOutsideRing(rel.x, rel.y, kick_noise, motion_noise, d_lo, d_hi);
   return static_cast<double>(fails) / kNoisePairPoints;
 }
 
