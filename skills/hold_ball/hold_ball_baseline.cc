@@ -36,16 +36,15 @@ sim::Command BaselineHoldBallPolicy::Act(const HoldBallState& s) {
   first_.resize(n);
   first_score_.resize(n);
   order_.resize(n);
-  for (int a = 0; a < n; ++a) {
-    mdp_->Apply(s, mdp_->ActionCommand(s, a), false, 0, &first_[a]);
-    first_score_[a] = StateScore(first_[a]);
-  }
+  second_.resize(n);
+  // The model successors of the grid, batched (the same states as Apply of each command).
+  mdp_->Successors(s, 0, n, first_.data());
+  for (int a = 0; a < n; ++a) first_score_[a] = StateScore(first_[a]);
   std::iota(order_.begin(), order_.end(), 0);
   std::stable_sort(order_.begin(), order_.end(),
                    [&](int a, int b) { return first_score_[a] > first_score_[b]; });
   int best = order_[0];
   double best_value = -kInf;
-  HoldBallState second;
   const int k = std::min(settings_.candidates, n);
   for (int i = 0; i < k; ++i) {
     const int a = order_[i];
@@ -53,9 +52,9 @@ sim::Command BaselineHoldBallPolicy::Act(const HoldBallState& s) {
     double value = first_score_[a];
     if (s1.terminal == rl::Terminal::kNone) {
       double best2 = -kInf;
+      mdp_->Successors(s1, 0, n, second_.data());
       for (int a2 = 0; a2 < n; ++a2) {
-        mdp_->Apply(s1, mdp_->ActionCommand(s1, a2), false, 0, &second);
-        best2 = std::max(best2, StateScore(second));
+        best2 = std::max(best2, StateScore(second_[a2]));
         if (best2 == kInf) break;
       }
       value = std::min(value, best2);

@@ -46,7 +46,8 @@ class BaselineHoldBallPolicy : public MovePolicy<HoldBallState> {
 
   const HoldBallMdp* mdp_;
   HoldBallBaselineSettings settings_;
-  std::vector<HoldBallState> first_;  // successors of the first commands
+  std::vector<HoldBallState> first_;   // successors of the first commands
+  std::vector<HoldBallState> second_;  // successors of one first successor
   std::vector<double> first_score_;
   std::vector<int> order_;
 };
