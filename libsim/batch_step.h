@@ -1,0 +1,87 @@
+// Many independent worlds stepped together (a batch for rollouts and benchmarks).
+//
+// WorldBatch holds N worlds of one player count in structure-of-arrays form: one contiguous
+// array across worlds per hot field (ball position, velocity and acceleration; per player slot
+// position, velocity, acceleration, body and neck angles, stamina, effort, recovery, capacity,
+// state bits; each world's RNG words, clock and referee memory), the rest of each world in a
+// plain WorldState beside them. StepBatch advances every world by one cycle, and the contract
+// is Step's: for every world the state (StateHash, operator==) and the StepEvents after the
+// call are bit-identical to calling Step on that world alone with the same commands and
+// options, noise and referee on or off. Each world keeps its own RNG and draws from it in
+// exactly Step's order.
+//
+// How: a world whose cycle is a common one — play_on, nobody holds the ball, no tackle lock,
+// no wind, every body command a none, dash, turn or kick (turn_neck with any of them) — goes
+// through the fast path: the command intake per world (it calls the same libm functions with
+// the same arguments as Step), then the motion of each object slot as a loop over worlds that
+// the compiler vectorises (the first PolarNoise attempt included; rejected draws are redrawn
+// per world), the stamina model as one loop over all players of all worlds. The fast path
+// keeps its results aside until it knows the cycle was common after all: an object moving near
+// a goal post, two objects overlapping after the motion, a ball over a line or a drop ball
+// from the stuck referee (when the referee is on) send the world, like every world that was
+// not common to begin with, through Step itself. Correctness never depends on how much the
+// fast path covers.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+
+#include "libsim/command.h"
+#include "libsim/params.h"
+#include "libsim/step.h"
+#include "libsim/world_state.h"
+
+namespace stormer::sim {
+
+/// How the worlds of one StepBatch call were stepped.
+struct BatchStepStats {
+  int fast = 0;    // on the vectorised fast path
+  int scalar = 0;  // by Step
+};
+
+/// N independent worlds with the same number of players, in structure-of-arrays form.
+class WorldBatch {
+ public:
+  /// A batch of `num_worlds` worlds of `num_players` players each, all initially the
+  /// default-constructed WorldState with that many default players (Load them before use).
+  /// Throws std::invalid_argument for a negative count or num_players > kMaxPlayers.
+  WorldBatch(int num_worlds, int num_players);
+  ~WorldBatch();
+  WorldBatch(WorldBatch&&) noexcept;
+  WorldBatch& operator=(WorldBatch&&) noexcept;
+  WorldBatch(const WorldBatch&) = delete;
+  WorldBatch& operator=(const WorldBatch&) = delete;
+
+  int size() const;         // N
+  int num_players() const;  // every world's num_players
+
+  /// Sets world i to `state` (everything, the players' derived caches included). Throws
+  /// std::invalid_argument unless state.num_players == num_players(), std::out_of_range for a
+  /// bad i.
+  void Load(int i, const WorldState& state);
+  /// Writes world i into *state: Store after Load gives a state == the loaded one, with the same
+  /// StateHash. Throws std::out_of_range for a bad i.
+  void Store(int i, WorldState* state) const;
+  /// World i as a WorldState (Store into a fresh state).
+  WorldState Get(int i) const;
+  /// World i's generator.
+  Rng rng(int i) const;
+
+  struct Impl;  // the arrays (batch_step.cc)
+
+ private:
+  friend BatchStepStats StepBatch(const Params&, WorldBatch*, std::span<const Command>,
+                                  const StepOptions&, StepEvents*);
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Advances every world of *batch by one cycle. commands holds size() x num_players() commands,
+/// world-major: world w's player k acts with commands[w * num_players() + k]. events, when not
+/// null, points at size() StepEvents and receives each world's. Per world bit-identical to
+/// Step(params, &world, that world's commands, options). Allocates nothing; throws
+/// std::invalid_argument when commands.size() != size() * num_players().
+BatchStepStats StepBatch(const Params& params, WorldBatch* batch, std::span<const Command> commands,
+                         const StepOptions& options = {}, StepEvents* events = nullptr);
+
+}  // namespace stormer::sim
