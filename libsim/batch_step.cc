@@ -20,8 +20,10 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -112,37 +114,31 @@ bool FastCommand(const Command& c) {
          c.type == CommandType::kTurn || c.type == CommandType::kKick;
 }
 
-// ---- Vector helpers (one lane per world) ----------------------------------------------------
+// ---- Lanes: one world per lane ---------------------------------------------------------------
+//
+// The lane loops use the compilers' generic vector types (GCC and Clang vector extensions): a
+// vector of L doubles, a vector of L 64-bit masks (all ones = true) and of L 64-bit words, with
+// every select an explicit blend, so that no lane's branch becomes a jump and nothing depends on
+// what an auto-vectoriser manages. Only + - * / and sqrt touch doubles.
 
-inline uint64_t Rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+constexpr int kMaxLanes = 8;  // arrays are padded to a multiple of this
 
-// One xoshiro256** output and state advance, as Rng::NextU64, for one lane. The multiplications
-// by 5 and 9 are written as shifts and adds (the same numbers modulo 2^64) so that targets
-// without a 64-bit vector multiply still vectorise them.
-inline uint64_t NextU64(uint64_t& s0, uint64_t& s1, uint64_t& s2, uint64_t& s3) {
-  const uint64_t m5 = (s1 << 2) + s1;
-  const uint64_t r = Rotl(m5, 7);
-  const uint64_t result = (r << 3) + r;
-  const uint64_t t = s1 << 17;
-  s2 ^= s0;
-  s3 ^= s1;
-  s1 ^= s2;
-  s0 ^= s3;
-  s2 ^= t;
-  s3 = Rotl(s3, 45);
-  return result;
-}
+// The helpers below pass vectors by value; they are always inlined, so no vector ever crosses a
+// call and GCC's note that such calls' ABI depends on the instruction set does not apply.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
 
-// Rng::Uniform01 of 64 bits: static_cast<double>(bits >> 11) * 2^-53. The 53-bit integer is
-// converted exactly in two halves through the 2^52 exponent trick (no 64-bit integer to double
-// conversion in vector registers before AVX-512); the sum is exact, so is the scaling.
-inline double Uniform01Of(uint64_t bits) {
-  const uint64_t v = bits >> 11;
-  const uint64_t hi = v >> 32;
-  const uint64_t lo = v & 0xFFFFFFFFULL;
-  const double dhi = std::bit_cast<double>(0x4330000000000000ULL | hi) - 0x1.0p52;
-  const double dlo = std::bit_cast<double>(0x4330000000000000ULL | lo) - 0x1.0p52;
-  return (dhi * 0x1.0p32 + dlo) * 0x1.0p-53;
+// The lane width in force: 0 until first use, then what the CPU has unless a test forced less.
+std::atomic<int> g_lanes{0};
+
+int DetectLanes() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq")) return 8;
+  if (__builtin_cpu_supports("avx2")) return 4;
+#endif
+  return 2;
 }
 
 }  // namespace
@@ -158,7 +154,7 @@ struct WorldBatch::Impl {
     std::vector<int> time, cycle, last_toucher;
     std::vector<int64_t> stuck_cycles;  // 64 bits: used beside doubles in a vectorised loop
     std::vector<double> prev_x, prev_y, stuck_x, stuck_y;  // referee memory
-    // Per player slot, [k * n + w].
+    // Per player slot, [k * ns + w].
     std::vector<double> px, py, vx, vy, ax, ay, body, body_pending, neck, neck_pending, stamina,
         effort, recovery, capacity;
     std::vector<uint32_t> bits;
@@ -182,11 +178,12 @@ struct WorldBatch::Impl {
 
   int n = 0;   // worlds
   int np = 0;  // players per world
+  int ns = 0;  // lanes per slot: n rounded up to a multiple of kMaxLanes (padding lanes idle)
   Bank bank[2];
   int cur = 0;
 
-  // Constant per player slot while a world is loaded, [k * n + w].
-  std::vector<int64_t> left;        // side == left
+  // Constant per player slot while a world is loaded, [k * ns + w].
+  std::vector<int64_t> left;        // side == left (all ones) or right (0)
   std::vector<uint32_t> base_bits;  // kStand, plus kGoalie for a goalie
   std::vector<double> size, decay, speed_max, inertia, dash_rate, extra_stamina, effort_min,
       effort_max, stamina_inc_max;
@@ -197,21 +194,22 @@ struct WorldBatch::Impl {
   std::vector<WorldState> cold;   // everything else (authoritative for what the arrays lack)
 
   // Scratch of one StepBatch call.
-  // Lane flags are 64 bits wide, like the doubles beside them in the vectorised loops.
+  // Lane flags are 64-bit masks (all ones = true), like the doubles beside them in the lanes.
   std::vector<int64_t> ok;      // [w] on the fast path so far
   std::vector<int64_t> fail;    // [w] the fast path found an uncommon cycle
   std::vector<int64_t> retry;   // [w] the first noise draw of the current slot was rejected
   std::vector<double> noise_r;  // [w] the current slot's noise radius
-  std::vector<int64_t> rest;    // [slot * n + w], slot 0 = ball, slot k + 1 = player k
+  std::vector<int64_t> rest;    // [slot * ns + w], slot 0 = ball, slot k + 1 = player k
   std::vector<int> kicks;       // [w]
   std::vector<uint8_t> accelerated;
   std::vector<double> vaa_x, vaa_y;  // [w] the ball's velocity after the accelerations
 
-  Impl(int worlds, int players) : n(worlds), np(players) {
-    bank[0].Resize(n, np);
-    bank[1].Resize(n, np);
-    const size_t m = static_cast<size_t>(n) * np;
-    left.assign(m, 1);
+  Impl(int worlds, int players)
+      : n(worlds), np(players), ns((worlds + kMaxLanes - 1) / kMaxLanes * kMaxLanes) {
+    bank[0].Resize(ns, np);
+    bank[1].Resize(ns, np);
+    const size_t m = static_cast<size_t>(ns) * np;
+    left.assign(m, -1);
     base_bits.assign(m, kStand);
     for (auto* v : {&size, &decay, &speed_max, &inertia, &dash_rate, &extra_stamina, &effort_min,
                     &effort_max, &stamina_inc_max}) {
@@ -219,15 +217,15 @@ struct WorldBatch::Impl {
     }
     steady.assign(n, 0);
     wind_rand.assign(n, 0.0);
-    ok.assign(n, 0);
-    fail.assign(n, 0);
-    retry.assign(n, 0);
-    noise_r.assign(n, 0.0);
-    rest.assign(static_cast<size_t>(n) * (np + 1), 0);
+    ok.assign(ns, 0);
+    fail.assign(ns, 0);
+    retry.assign(ns, 0);
+    noise_r.assign(ns, 0.0);
+    rest.assign(static_cast<size_t>(ns) * (np + 1), 0);
     kicks.assign(n, 0);
     accelerated.assign(n, 0);
-    vaa_x.assign(n, 0.0);
-    vaa_y.assign(n, 0.0);
+    vaa_x.assign(ns, 0.0);
+    vaa_y.assign(ns, 0.0);
     WorldState blank;
     Params defaults;
     for (int k = 0; k < np; ++k) blank.AddPlayer(defaults, Side::kLeft, k + 1, {});
@@ -239,13 +237,13 @@ struct WorldBatch::Impl {
     }
   }
 
-  size_t J(int k, int w) const { return static_cast<size_t>(k) * n + w; }
+  size_t J(int k, int w) const { return static_cast<size_t>(k) * ns + w; }
 
   void ReadConstants(int w, const WorldState& s) {
     for (int k = 0; k < np; ++k) {
       const size_t j = J(k, w);
       const Player& pl = s.players[k];
-      left[j] = pl.side == Side::kLeft ? 1 : 0;
+      left[j] = pl.side == Side::kLeft ? -1 : 0;
       base_bits[j] = kStand | (pl.goalie ? kGoalie : 0u);
       size[j] = pl.type.player_size;
       decay[j] = pl.type.player_decay;
@@ -557,144 +555,44 @@ void Intake(const Params& p, const StepOptions& opt, WorldBatch::Impl& b, const 
   b.accelerated[w] = accelerated ? 1 : 0;
 }
 
-// ---- Phase B: motion, one object slot across worlds (vectorised) ----------------------------
+// ---- Phase B: motion, collisions, referees, stamina (lanes) --------------------------------
 
-// One object slot of every world: where it is, its velocity before the step, its acceleration
-// after the intake (all bank-cur / bank-x arrays offset to the slot), and the generator words.
+// One object slot of every world: where it is and its velocity before the step (bank cur), its
+// acceleration after the intake and its velocity after this cycle (bank x), per lane model
+// values for a player slot (null for the ball: the same in every lane).
 struct Slot {
   const double* px;
   const double* py;
   const double* vx;
   const double* vy;
-  const double* ax;
-  const double* ay;
-  double* out_vx;  // velocity after accelerations and noise (before decay)
+  double* ax;
+  double* ay;
+  double* out_vx;  // velocity after accelerations and noise, then after decay
   double* out_vy;
+  double* out_px;
+  double* out_py;
   int64_t* rest;  // at rest: Step does not move it at all
-  // Per-lane model (players) or nullptr (ball: the same in every lane).
   const int64_t* left;
   const double* speed_max;
   const double* size;
+  const double* decay;
 };
 
 struct SlotModel {
   double accel_max;       // before slowness
   double speed_max;       // ball only
   double rand;            // ball only
-  double rand_l, rand_r;  // players
+  double rand_l, rand_r;  // players, by side
   double slow_l, slow_r;  // players: slowness_on_top by side
   double radius;          // ball only
+  double decay;           // ball only
 };
 
-// The accelerations, speed clamp and the first attempt of the motion noise of MoveObject for
-// one slot in every world. A lane whose first attempt is rejected is marked in retry; its
-// velocity is then still the one before noise and noise_r holds the radius.
-template <bool kNoise, bool kPlayer>
-void MoveSlot(int n, const Slot& s, const SlotModel& m, uint64_t* __restrict r0,
-              uint64_t* __restrict r1, uint64_t* __restrict r2, uint64_t* __restrict r3,
-              int64_t* __restrict retry, double* __restrict noise_r, double* __restrict vaa_x,
-              double* __restrict vaa_y) {
-  const double* __restrict px = s.px;
-  const double* __restrict py = s.py;
-  const double* __restrict vx = s.vx;
-  const double* __restrict vy = s.vy;
-  const double* __restrict ax = s.ax;
-  const double* __restrict ay = s.ay;
-  double* __restrict out_vx = s.out_vx;
-  double* __restrict out_vy = s.out_vy;
-  int64_t* __restrict rest = s.rest;
-  const int64_t* __restrict left = s.left;
-  const double* __restrict speed_max = s.speed_max;
-  const double* __restrict size = s.size;
-  for (int w = 0; w < n; ++w) {
-    double amax, smax, rand, radius;
-    if constexpr (kPlayer) {
-      const bool l = left[w] != 0;
-      const double slow = py[w] < 0.0 ? (l ? m.slow_l : m.slow_r) : 1.0;
-      amax = m.accel_max * slow;
-      smax = speed_max[w] * slow;
-      rand = l ? m.rand_l : m.rand_r;
-      radius = size[w];
-    } else {
-      amax = m.accel_max;
-      smax = m.speed_max;
-      rand = m.rand;
-      radius = m.radius;
-    }
-    // Branch-free: every candidate value is computed, booleans combine with & and |, and the
-    // selects pick what Step's branches would have computed.
-    const double x0 = vx[w];
-    const double y0 = vy[w];
-    const double a_x = ax[w];
-    const double a_y = ay[w];
-    const bool still = (x0 == 0.0) & (y0 == 0.0) & (a_x == 0.0) & (a_y == 0.0);
-    rest[w] = (still & (std::fabs(px[w]) < kPostX - kGoalPostRadius - radius)) ? 1 : 0;
-    // vel += accel (clamped to accel_max), then the speed clamp.
-    const bool accel = (a_x != 0.0) | (a_y != 0.0);
-    const double a2 = a_x * a_x + a_y * a_y;
-    const double scale = amax / std::sqrt(a2);
-    const bool clamp = a2 > amax * amax;
-    const double cx = a_x * scale;
-    const double cy = a_y * scale;
-    const double dx = clamp ? cx : a_x;
-    const double dy = clamp ? cy : a_y;
-    const double ex = x0 + dx;
-    const double ey = y0 + dy;
-    const double x1 = accel ? ex : x0;
-    const double y1 = accel ? ey : y0;
-    const double speed1 = std::sqrt(x1 * x1 + y1 * y1);
-    const bool over = accel & (speed1 > smax);
-    const double f = smax / speed1;
-    const double fx = x1 * f;
-    const double fy = y1 * f;
-    const double x2 = over ? fx : x1;
-    const double y2 = over ? fy : y1;
-    if constexpr (!kPlayer) {
-      vaa_x[w] = x2;
-      vaa_y[w] = y2;
-    }
-    double x3 = x2;
-    double y3 = y2;
-    if constexpr (kNoise) {
-      const bool enter = (rand > 0.0) & ((x2 != 0.0) | (y2 != 0.0));
-      const double speed2 = std::sqrt(x2 * x2 + y2 * y2);
-      const double speed = (accel & !over) ? speed1 : speed2;
-      const double radius_n = std::fabs(rand * speed);
-      const bool draw = enter & !(radius_n < 1e-10);
-      uint64_t s0 = r0[w], s1 = r1[w], s2 = r2[w], s3 = r3[w];
-      const double u1 = Uniform01Of(NextU64(s0, s1, s2, s3));
-      const double u2 = Uniform01Of(NextU64(s0, s1, s2, s3));
-      const double qx = 2.0 * u1 - 1.0;
-      const double qy = 2.0 * u2 - 1.0;
-      const double q2 = qx * qx + qy * qy;
-      const bool accept = !(q2 >= 1.0);
-      const double kq = radius_n * std::sqrt(q2);
-      // PolarNoise's {} for a radius below 1e-10 is still added (+0.0 turns -0.0 into +0.0).
-      const bool add = enter & (!draw | accept);
-      const double kx = kq * qx;
-      const double ky = kq * qy;
-      const double nx = draw ? kx : 0.0;
-      const double ny = draw ? ky : 0.0;
-      const double sx = x2 + nx;
-      const double sy = y2 + ny;
-      x3 = add ? sx : x2;
-      y3 = add ? sy : y2;
-      retry[w] = (draw & !accept) ? 1 : 0;
-      noise_r[w] = radius_n;
-      r0[w] = draw ? s0 : r0[w];
-      r1[w] = draw ? s1 : r1[w];
-      r2[w] = draw ? s2 : r2[w];
-      r3[w] = draw ? s3 : r3[w];
-    }
-    out_vx[w] = x3;
-    out_vy[w] = y3;
-  }
-}
-
-// The rejected first noise attempts of one slot, redrawn per world as PolarNoise does.
-void RetryNoise(int n, const int64_t* ok, const int64_t* retry, const double* noise_r, uint64_t* r0,
-                uint64_t* r1, uint64_t* r2, uint64_t* r3, double* vx, double* vy) {
-  for (int w = 0; w < n; ++w) {
+// The rejected first noise attempts of one slot, redrawn world by world as PolarNoise does.
+[[gnu::noinline]] void RetryNoise(int ns, const int64_t* ok, const int64_t* retry,
+                                  const double* noise_r, uint64_t* r0, uint64_t* r1, uint64_t* r2,
+                                  uint64_t* r3, double* vx, double* vy) {
+  for (int w = 0; w < ns; ++w) {
     if (!retry[w] || !ok[w]) continue;
     Rng rng = RngOf(r0[w], r1[w], r2[w], r3[w]);
     double qx, qy, q2;
@@ -714,228 +612,59 @@ void RetryNoise(int n, const int64_t* ok, const int64_t* retry, const double* no
   }
 }
 
-// The end of MoveObject for one slot: positions and decay, for objects that keep clear of the
-// goal posts. A moving object whose step box (Step's NearPosts, grown by the post radius) may
-// touch a post fails the world. NaN anywhere fails it too.
-template <bool kPlayer>
-void FinishSlot(int n, const Slot& s, const SlotModel& m, double post_y, double ball_decay,
-                const double* __restrict decay, double* __restrict out_px,
-                double* __restrict out_py, double* __restrict out_ax, double* __restrict out_ay,
-                int64_t* __restrict fail) {
-  const double* __restrict px = s.px;
-  const double* __restrict py = s.py;
-  const double* __restrict vx = s.vx;
-  const double* __restrict vy = s.vy;
-  double* __restrict nvx = s.out_vx;
-  double* __restrict nvy = s.out_vy;
-  const int64_t* __restrict rest = s.rest;
-  const double* __restrict size = s.size;
-  for (int w = 0; w < n; ++w) {
-    const double radius = kPlayer ? size[w] : m.radius;
-    const double dec = kPlayer ? decay[w] : ball_decay;
-    const bool r = rest[w] != 0;
-    const double x = px[w];
-    const double y = py[w];
-    const double ux = nvx[w];
-    const double uy = nvy[w];
-    const double R = kGoalPostRadius + radius;
-    const double tx = x + ux;
-    const double ty = y + uy;
-    const double x_lo = std::min(x, tx) - R;
-    const double x_hi = std::max(x, tx) + R;
-    const double y_lo = std::min(y, ty) - R;
-    const double y_hi = std::max(y, ty) + R;
-    const bool far_x = (x_hi < kPostX) & (x_lo > -kPostX);
-    const bool far_y = ((y_hi < post_y) | (y_lo > post_y)) & ((y_hi < -post_y) | (y_lo > -post_y));
-    fail[w] |= (!r & !(far_x | far_y)) ? 1 : 0;
-    const double dx = ux * dec;
-    const double dy = uy * dec;
-    out_px[w] = r ? x : tx;
-    out_py[w] = r ? y : ty;
-    nvx[w] = r ? vx[w] : dx;
-    nvy[w] = r ? vy[w] : dy;
-    out_ax[w] = r ? out_ax[w] : 0.0;
-    out_ay[w] = r ? out_ay[w] : 0.0;
-  }
-}
+// One copy of the lane loops per vector width (batch_step_lanes.inc). The wider ones are compiled
+// for the instruction sets that have them and only run when the CPU has them too.
+namespace lanes2 {
+#define STORMER_BATCH_LANES 2
+#include "libsim/batch_step_lanes.inc"
+#undef STORMER_BATCH_LANES
+}  // namespace lanes2
 
-// Step's AnyOverlap on the positions after motion: any overlap fails the world.
-void CheckOverlaps(const WorldBatch::Impl& b, const Params& p, const Bank& x, int64_t* fail) {
-  const int n = b.n;
-  const int np = b.np;
-  const double* __restrict bpx = x.bpx.data();
-  const double* __restrict bpy = x.bpy.data();
-  const double ball_size = p.ball_size;
-  int64_t* __restrict f = fail;
-  for (int k = 0; k < np; ++k) {
-    const double* __restrict px = x.px.data() + b.J(k, 0);
-    const double* __restrict py = x.py.data() + b.J(k, 0);
-    const double* __restrict sz = b.size.data() + b.J(k, 0);
-    for (int w = 0; w < n; ++w) {
-      const double rb = ball_size + sz[w];
-      const double dx = bpx[w] - px[w];
-      const double dy = bpy[w] - py[w];
-      f[w] |= (dx * dx + dy * dy < rb * rb) ? 1 : 0;
-    }
-    for (int l = k + 1; l < np; ++l) {
-      const double* __restrict qx = x.px.data() + b.J(l, 0);
-      const double* __restrict qy = x.py.data() + b.J(l, 0);
-      const double* __restrict sq = b.size.data() + b.J(l, 0);
-      for (int w = 0; w < n; ++w) {
-        const double r = sz[w] + sq[w];
-        const double dx = px[w] - qx[w];
-        const double dy = py[w] - qy[w];
-        f[w] |= (dx * dx + dy * dy < r * r) ? 1 : 0;
-      }
-    }
-  }
-}
+#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
+#else
+#pragma GCC push_options
+#pragma GCC target("avx2")
+#endif
+namespace lanes4 {
+#define STORMER_BATCH_LANES 4
+#include "libsim/batch_step_lanes.inc"
+#undef STORMER_BATCH_LANES
+}  // namespace lanes4
+#if defined(__clang__)
+#pragma clang attribute pop
+#pragma clang attribute push(__attribute__((target("avx512f,avx512dq"))), apply_to = function)
+#else
+#pragma GCC pop_options
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512dq")
+#endif
+namespace lanes8 {
+#define STORMER_BATCH_LANES 8
+#include "libsim/batch_step_lanes.inc"
+#undef STORMER_BATCH_LANES
+}  // namespace lanes8
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
+#pragma GCC pop_options
+#endif
+#endif
 
-// The referees of a play_on cycle (ball stuck, touch) for worlds where they only remember: a
-// drop ball or a ball over a line fails the world.
-void RefereeMemory(int n, const Params& p, const Bank& c, Bank& x, int64_t* __restrict fail) {
-  const double area2 = p.ball_stuck_area * p.ball_stuck_area;
-  const double line_x = kPitchHalfLength + p.ball_size;
-  const double line_y = kPitchHalfWidth + p.ball_size;
-  const int64_t drop_time = p.drop_ball_time;
-  const double* __restrict bpx = x.bpx.data();
-  const double* __restrict bpy = x.bpy.data();
-  const double* __restrict sx = c.stuck_x.data();
-  const double* __restrict sy = c.stuck_y.data();
-  const int64_t* __restrict sc = c.stuck_cycles.data();
-  double* __restrict out_sx = x.stuck_x.data();
-  double* __restrict out_sy = x.stuck_y.data();
-  int64_t* __restrict out_sc = x.stuck_cycles.data();
-  double* __restrict prev_x = x.prev_x.data();
-  double* __restrict prev_y = x.prev_y.data();
-  for (int w = 0; w < n; ++w) {
-    const double bx = bpx[w];
-    const double by = bpy[w];
-    const double dx = bx - sx[w];
-    const double dy = by - sy[w];
-    const bool moved = dx * dx + dy * dy > area2;
-    const int64_t cycles = sc[w] + 1;
-    out_sx[w] = moved ? bx : sx[w];
-    out_sy[w] = moved ? by : sy[w];
-    out_sc[w] = moved ? 0 : cycles;
-    const bool drop = !moved & (cycles >= drop_time);
-    const bool inside = (std::fabs(bx) <= line_x) & (std::fabs(by) <= line_y);
-    fail[w] |= (drop | !inside) ? 1 : 0;
-    prev_x[w] = bx;
-    prev_y[w] = by;
-  }
-}
-
-// Step's phase B4 (UpdateStamina, catch ban) and the commit of the pending angles, for every
-// player of every world.
-void Stamina(size_t m, const Params& p, const WorldBatch::Impl& b, const Bank& c, Bank& x) {
-  const double rec_thr = p.recover_dec_thr * p.stamina_max;
-  const double dec_thr = p.effort_dec_thr * p.stamina_max;
-  const double inc_thr = p.effort_inc_thr * p.stamina_max;
-  const double recover_min = p.recover_min;
-  const double recover_dec = p.recover_dec;
-  const double effort_dec = p.effort_dec;
-  const double effort_inc = p.effort_inc;
-  const double stamina_max = p.stamina_max;
-  const bool capacity_on = p.stamina_capacity >= 0.0;
-  const double* __restrict eff_in = c.effort.data();
-  const double* __restrict rec_in = c.recovery.data();
-  const double* __restrict cap_in = c.capacity.data();
-  const double* __restrict emin = b.effort_min.data();
-  const double* __restrict emax = b.effort_max.data();
-  const double* __restrict inc_max = b.stamina_inc_max.data();
-  double* __restrict st_io = x.stamina.data();
-  double* __restrict eff_out = x.effort.data();
-  double* __restrict rec_out = x.recovery.data();
-  double* __restrict cap_out = x.capacity.data();
-  for (size_t j = 0; j < m; ++j) {
-    // UpdateStamina with its branches as selects (each candidate computed unconditionally).
-    const double st = st_io[j];
-    const double rec0 = rec_in[j];
-    const double eff0 = eff_in[j];
-    const double cap = cap_in[j];
-    const double lo = emin[j];
-    const double hi = emax[j];
-    const double rec_minus = rec0 - recover_dec;
-    const double rec_dec = rec0 > recover_min ? rec_minus : rec0;
-    const double rec_low = std::max(rec_dec, recover_min);
-    const double rec = st <= rec_thr ? rec_low : rec0;
-    const double eff_minus = eff0 - effort_dec;
-    const double eff_dec = eff0 > lo ? eff_minus : eff0;
-    const double eff_low = std::max(eff_dec, lo);
-    const double eff1 = st <= dec_thr ? eff_low : eff0;
-    const double eff_up = std::min(eff1 + effort_inc, hi);
-    const double eff = ((st >= inc_thr) & (eff1 < hi)) ? eff_up : eff1;
-    const double inc0 = std::min(rec * inc_max[j], stamina_max - st);
-    const double inc = capacity_on ? std::min(inc0, cap) : inc0;
-    const double st1 = std::min(st + inc, stamina_max);
-    const double cap_left = std::max(0.0, cap - inc);
-    const double cap1 = capacity_on ? cap_left : cap;
-    st_io[j] = st1;
-    rec_out[j] = rec;
-    eff_out[j] = eff;
-    cap_out[j] = cap1;
-  }
-  const double* __restrict bp = x.body_pending.data();
-  const double* __restrict np_ = x.neck_pending.data();
-  double* __restrict body = x.body.data();
-  double* __restrict neck = x.neck.data();
-  const int* __restrict ban_in = c.catch_ban.data();
-  int* __restrict ban_out = x.catch_ban.data();
-  for (size_t j = 0; j < m; ++j) {
-    body[j] = bp[j];
-    neck[j] = np_[j];
-    ban_out[j] = ban_in[j] > 0 ? ban_in[j] - 1 : ban_in[j];
-  }
-}
-
-template <bool kNoise>
-void Motion(const Params& p, WorldBatch::Impl& b, const Bank& c, Bank& x) {
-  const int n = b.n;
-  const double post_y = 0.5 * p.goal_width + kGoalPostRadius;
-  SlotModel ball_model{};
-  ball_model.accel_max = p.ball_accel_max;
-  ball_model.speed_max = p.ball_speed_max;
-  ball_model.rand = p.ball_rand;
-  ball_model.radius = p.ball_size;
-  SlotModel player_model{};
-  player_model.accel_max = p.player_accel_max;
-  player_model.rand_l = PlayerRand(p, true);
-  player_model.rand_r = PlayerRand(p, false);
-  player_model.slow_l = SlownessOnTop(p, true);
-  player_model.slow_r = SlownessOnTop(p, false);
-
-  Slot ball{c.bpx.data(), c.bpy.data(), c.bvx.data(),  c.bvy.data(), x.bax.data(), x.bay.data(),
-            x.bvx.data(), x.bvy.data(), b.rest.data(), nullptr,      nullptr,      nullptr};
-  MoveSlot<kNoise, false>(n, ball, ball_model, x.r0.data(), x.r1.data(), x.r2.data(), x.r3.data(),
-                          b.retry.data(), b.noise_r.data(), b.vaa_x.data(), b.vaa_y.data());
-  if (kNoise) {
-    RetryNoise(n, b.ok.data(), b.retry.data(), b.noise_r.data(), x.r0.data(), x.r1.data(),
-               x.r2.data(), x.r3.data(), x.bvx.data(), x.bvy.data());
-  }
-  for (int k = 0; k < b.np; ++k) {
-    const size_t o = b.J(k, 0);
-    const Slot s{c.px.data() + o,   c.py.data() + o,        c.vx.data() + o,
-                 c.vy.data() + o,   x.ax.data() + o,        x.ay.data() + o,
-                 x.vx.data() + o,   x.vy.data() + o,        b.rest.data() + o + n,
-                 b.left.data() + o, b.speed_max.data() + o, b.size.data() + o};
-    MoveSlot<kNoise, true>(n, s, player_model, x.r0.data(), x.r1.data(), x.r2.data(), x.r3.data(),
-                           b.retry.data(), b.noise_r.data(), nullptr, nullptr);
-    if (kNoise) {
-      RetryNoise(n, b.ok.data(), b.retry.data(), b.noise_r.data(), x.r0.data(), x.r1.data(),
-                 x.r2.data(), x.r3.data(), x.vx.data() + o, x.vy.data() + o);
-    }
-  }
-  FinishSlot<false>(n, ball, ball_model, post_y, p.ball_decay, nullptr, x.bpx.data(), x.bpy.data(),
-                    x.bax.data(), x.bay.data(), b.fail.data());
-  for (int k = 0; k < b.np; ++k) {
-    const size_t o = b.J(k, 0);
-    const Slot s{c.px.data() + o,   c.py.data() + o,        c.vx.data() + o,
-                 c.vy.data() + o,   x.ax.data() + o,        x.ay.data() + o,
-                 x.vx.data() + o,   x.vy.data() + o,        b.rest.data() + o + n,
-                 b.left.data() + o, b.speed_max.data() + o, b.size.data() + o};
-    FinishSlot<true>(n, s, player_model, post_y, 0.0, b.decay.data() + o, x.px.data() + o,
-                     x.py.data() + o, x.ax.data() + o, x.ay.data() + o, b.fail.data());
+void RunLanePhases(const Params& p, const StepOptions& opt, WorldBatch::Impl& b, const Bank& c,
+                   Bank& x) {
+  switch (BatchLanes()) {
+#if defined(__x86_64__) && defined(__GNUC__)
+    case 8:
+      lanes8::LanePhases(p, opt, b, c, x);
+      return;
+    case 4:
+      lanes4::LanePhases(p, opt, b, c, x);
+      return;
+#endif
+    default:
+      lanes2::LanePhases(p, opt, b, c, x);
   }
 }
 
@@ -961,29 +690,12 @@ BatchStepStats StepBatch(const Params& p, WorldBatch* batch, std::span<const Com
     bool ok = b.steady[w] != 0 && (windless || !(b.wind_rand[w] >= 1e-10));
     const Command* cm = commands.data() + static_cast<size_t>(w) * np;
     for (int k = 0; k < np && ok; ++k) ok = FastCommand(cm[k]);
-    b.ok[w] = ok ? 1 : 0;
+    b.ok[w] = ok ? -1 : 0;
     b.fail[w] = 0;
     if (ok) Intake(p, opt, b, c, x, w, cm);
   }
 
-  // Motion, collisions, referees, stamina for all worlds at once (lanes of worlds that are not
-  // on the fast path compute garbage that is overwritten below).
-  if (opt.noise) {
-    Motion<true>(p, b, c, x);
-  } else {
-    Motion<false>(p, b, c, x);
-  }
-  CheckOverlaps(b, p, x, b.fail.data());
-  if (opt.referee) {
-    RefereeMemory(n, p, c, x, b.fail.data());
-  } else {
-    std::copy(c.prev_x.begin(), c.prev_x.end(), x.prev_x.begin());
-    std::copy(c.prev_y.begin(), c.prev_y.end(), x.prev_y.begin());
-    std::copy(c.stuck_x.begin(), c.stuck_x.end(), x.stuck_x.begin());
-    std::copy(c.stuck_y.begin(), c.stuck_y.end(), x.stuck_y.begin());
-    std::copy(c.stuck_cycles.begin(), c.stuck_cycles.end(), x.stuck_cycles.begin());
-  }
-  Stamina(static_cast<size_t>(n) * np, p, b, c, x);
+  RunLanePhases(p, opt, b, c, x);
 
   // Commit the common cycles; step the others by Step from the untouched bank.
   for (int w = 0; w < n; ++w) {
@@ -1028,6 +740,22 @@ BatchStepStats StepBatch(const Params& p, WorldBatch* batch, std::span<const Com
   }
   b.cur = 1 - b.cur;
   return stats;
+}
+
+int BatchLanes() {
+  int lanes = g_lanes.load(std::memory_order_relaxed);
+  if (lanes == 0) {
+    lanes = DetectLanes();
+    g_lanes.store(lanes, std::memory_order_relaxed);
+  }
+  return lanes;
+}
+
+int SetBatchLanes(int lanes) {
+  const int best = DetectLanes();
+  const int use = lanes <= 0 ? best : std::min(best, lanes >= 8 ? 8 : lanes >= 4 ? 4 : 2);
+  g_lanes.store(use, std::memory_order_relaxed);
+  return use;
 }
 
 }  // namespace stormer::sim

@@ -84,4 +84,12 @@ class WorldBatch {
 BatchStepStats StepBatch(const Params& params, WorldBatch* batch, std::span<const Command> commands,
                          const StepOptions& options = {}, StepEvents* events = nullptr);
 
+/// The vector width, in worlds, of StepBatch's lane loops: 8 on CPUs with AVX-512, 4 with AVX2,
+/// else 2 (results are the same whatever the width).
+int BatchLanes();
+
+/// Forces a narrower width (2, 4 or 8, at most what the CPU has; 0 = the widest again) and returns
+/// the width now in force. For tests and measurements; not meant to change while StepBatch runs.
+int SetBatchLanes(int lanes);
+
 }  // namespace stormer::sim

@@ -372,17 +372,18 @@ uint64_t EventsHash(const StepEvents& e) {
   return h;
 }
 
-TEST(BatchStepTest, SameAsStepForRandomStates) {
-  // 10^5 (state, commands) pairs: 100 rounds of 4 option sets x 250 worlds, player counts
-  // cycling through 1..22, three parameter sets; one step each, then a hash over all results.
+// Steps `rounds` x 4 option sets x 250 random (state, commands) pairs once each, by StepBatch
+// and by Step, compares every world and returns the fraction of fast world-cycles. Player
+// counts run through 0..7, then cycle through 1..22; three parameter sets take turns.
+double RandomStatesAgree(int rounds, uint64_t seed) {
   const Params params[] = {Params{}, LoadPreset("paper"), Unusual(true)};
-  Rng g(2024, 1);
+  Rng g(seed, 1);
   uint64_t h_scalar = 0, h_batch = 0;
   long long pairs = 0, fast = 0, mismatches = 0;
   constexpr int kWorlds = 250;
   std::vector<std::unique_ptr<WorldBatch>> batches(WorldState::kMaxPlayers + 1);
   std::vector<WorldState> worlds(kWorlds);
-  for (int round = 0; round < 100; ++round) {
+  for (int round = 0; round < rounds; ++round) {
     const Params& p = params[round % 3];
     const int np = round < 8 ? round : 1 + (round * 5) % WorldState::kMaxPlayers;
     if (!batches[np]) batches[np] = std::make_unique<WorldBatch>(kWorlds, np);
@@ -412,12 +413,38 @@ TEST(BatchStepTest, SameAsStepForRandomStates) {
       }
     }
   }
-  EXPECT_EQ(pairs, 100000);
+  EXPECT_EQ(pairs, rounds * 4LL * kWorlds);
   EXPECT_EQ(h_batch, h_scalar);
   EXPECT_EQ(mismatches, 0);
+  return static_cast<double>(fast) / static_cast<double>(pairs);
+}
+
+TEST(BatchStepTest, SameAsStepForRandomStates) {
+  // 10^5 (state, commands) pairs, one step each, then a hash over all results.
+  const double fast = RandomStatesAgree(100, 2024);
   // Both paths are exercised.
-  EXPECT_GT(fast, pairs / 10);
-  EXPECT_LT(fast, pairs * 9 / 10);
+  EXPECT_GT(fast, 0.1);
+  EXPECT_LT(fast, 0.9);
+}
+
+// The lane loops exist for 2, 4 and 8 worlds at a time (the CPU decides which run); every
+// width that this CPU has gives Step's results.
+TEST(BatchStepTest, SameAsStepAtEveryVectorWidth) {
+  const int widest = BatchLanes();
+  EXPECT_TRUE(widest == 2 || widest == 4 || widest == 8);
+  for (int lanes : {2, 4, 8}) {
+    if (SetBatchLanes(lanes) != lanes) continue;
+    SCOPED_TRACE("lanes " + std::to_string(lanes));
+    RandomStatesAgree(12, 77 + lanes);
+    const Params p;
+    for (const StepOptions& opt : kOptionSets) {
+      std::vector<WorldState> worlds;
+      for (uint64_t seed = 1; seed <= 13; ++seed) worlds.push_back(Make2v2World(p, seed));
+      EXPECT_GT(RunLockstep(p, opt, worlds, 200, lanes, "2v2"), 0.15);
+    }
+  }
+  EXPECT_EQ(SetBatchLanes(0), widest);
+  EXPECT_EQ(BatchLanes(), widest);
 }
 
 }  // namespace
