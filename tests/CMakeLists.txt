@@ -17,6 +17,7 @@ endfunction()
 
 stormer_test_dir(libsim_tests libsim stormer_sim)
 stormer_test_dir(libsim_trace_tests libsim/trace stormer_trace)
+stormer_test_dir(libsim_bench_tests libsim/bench stormer_sim_bench)
 if(TARGET stormer_rl)
   stormer_test_dir(librl_tests librl stormer_rl)
 endif()

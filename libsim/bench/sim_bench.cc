@@ -3,9 +3,12 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
+#include <span>
 #include <vector>
 
+#include "libsim/batch_step.h"
 #include "libsim/scenario.h"
 #include "libsim/step.h"
 
@@ -13,6 +16,7 @@ namespace stormer::sim {
 namespace {
 
 constexpr int kTableSize = 64;
+constexpr int kBatchChunk = 16;  // worlds per WorldBatch in sim-2v2-batch
 
 using Clock = std::chrono::steady_clock;
 
@@ -76,32 +80,99 @@ SimBenchRow Measure(const Params& p, const SimBenchSettings& set, const std::str
   return row;
 }
 
-SimBenchRow MeasureBatch(const Params& p, const SimBenchSettings& set) {
-  const StepOptions opt{.noise = set.noise, .referee = false};
-  const int threads = set.threads > 0 ? set.threads : omp_get_num_procs();
-  const int worlds = set.batch_worlds;
+// Steps worlds starts[0..n) like RunWorld does each of them (same commands, same restarts), as
+// one WorldBatch. Returns the world-cycles that took the fast path.
+long long RunBatch(const Params& p, const StepOptions& opt, const WorldState* starts, int n,
+                   const std::vector<Command>& table, long long cycles, WorldState* ends) {
+  const int np = starts[0].num_players;
+  WorldBatch batch(n, np);
+  for (int w = 0; w < n; ++w) batch.Load(w, starts[w]);
+  // Every world acts with the same table row in a cycle: the rows, repeated for each world.
+  std::vector<Command> rows(static_cast<size_t>(kTableSize) * n * np);
+  for (int r = 0; r < kTableSize; ++r) {
+    for (int w = 0; w < n; ++w) {
+      for (int k = 0; k < np; ++k) rows[(r * n + w) * np + k] = table[r * np + k];
+    }
+  }
+  long long fast = 0;
+  WorldState restart;
+  for (long long t = 0; t < cycles; ++t) {
+    if ((t & 127) == 127) {
+      for (int w = 0; w < n; ++w) {
+        restart = starts[w];
+        restart.rng = batch.rng(w);
+        batch.Load(w, restart);
+      }
+    }
+    const std::span<const Command> c(&rows[(t % kTableSize) * n * np], static_cast<size_t>(n) * np);
+    fast += StepBatch(p, &batch, c, opt).fast;
+  }
+  for (int w = 0; w < n; ++w) batch.Store(w, &ends[w]);
+  return fast;
+}
+
+// The batch measurements' worlds: independent 2v2 worlds, seeds 1000 + w.
+std::vector<WorldState> BatchWorlds(const Params& p, int worlds) {
   std::vector<WorldState> starts(worlds);
   for (int w = 0; w < worlds; ++w) starts[w] = Make2v2World(p, 1000 + w);
-  const std::vector<Command> table = CommandTable(4, 2);
+  return starts;
+}
+
+// One run of the batch workload: every world `per_world` cycles, on `threads` OpenMP threads,
+// by StepBatch over chunks of kBatchChunk worlds or by Step world by world.
+Sim2v2BatchRun RunBatchWorkload(const Params& p, const StepOptions& opt,
+                                const std::vector<WorldState>& starts,
+                                const std::vector<Command>& table, long long per_world, int threads,
+                                bool batched) {
+  const int worlds = static_cast<int>(starts.size());
   std::vector<WorldState> ends(worlds);
-  long long per_world = 1 << 12;
-  SimBenchRow row{.task = "sim-2v2-batch", .threads = threads};
-  for (;;) {
-    const auto t0 = Clock::now();
+  long long fast = 0;
+  if (batched) {
+    const int chunks = (worlds + kBatchChunk - 1) / kBatchChunk;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : fast)
+    for (int c = 0; c < chunks; ++c) {
+      const int first = c * kBatchChunk;
+      const int n = std::min(kBatchChunk, worlds - first);
+      fast += RunBatch(p, opt, &starts[first], n, table, per_world, &ends[first]);
+    }
+  } else {
 #pragma omp parallel for num_threads(threads) schedule(static)
     for (int w = 0; w < worlds; ++w) RunWorld(p, opt, starts[w], table, per_world, &ends[w]);
+  }
+  Sim2v2BatchRun run;
+  uint64_t h = 0;
+  for (const WorldState& e : ends) h = h * 31 + StateHash(e);
+  run.checksum = h;
+  run.cycles = static_cast<double>(per_world) * worlds;
+  run.fast_fraction = batched && run.cycles > 0 ? static_cast<double>(fast) / run.cycles : 0.0;
+  return run;
+}
+
+int Threads(const SimBenchSettings& set) {
+  return set.threads > 0 ? set.threads : omp_get_num_procs();
+}
+
+SimBenchRow MeasureBatch(const Params& p, const SimBenchSettings& set, bool batched) {
+  const StepOptions opt{.noise = set.noise, .referee = false};
+  const int threads = Threads(set);
+  const std::vector<WorldState> starts = BatchWorlds(p, set.batch_worlds);
+  const std::vector<Command> table = CommandTable(4, 2);
+  long long per_world = 1 << 12;
+  SimBenchRow row{.task = batched ? "sim-2v2-batch" : "sim-2v2-loop", .threads = threads};
+  for (;;) {
+    const auto t0 = Clock::now();
+    const Sim2v2BatchRun run = RunBatchWorkload(p, opt, starts, table, per_world, threads, batched);
     const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
     if (secs >= set.seconds || per_world > (1LL << 36)) {
-      row.cycles = static_cast<double>(per_world) * worlds;
+      row.cycles = run.cycles;
       row.seconds = secs;
+      row.checksum = run.checksum;
+      row.fast_fraction = run.fast_fraction;
       break;
     }
     per_world *= 2;
   }
   row.cycles_per_s = row.cycles / row.seconds;
-  uint64_t h = 0;
-  for (const WorldState& e : ends) h = h * 31 + StateHash(e);
-  row.checksum = h;
   return row;
 }
 
@@ -111,8 +182,16 @@ std::vector<SimBenchRow> RunSimBenchmarks(const Params& p, const SimBenchSetting
   std::vector<SimBenchRow> rows;
   rows.push_back(Measure(p, set, "sim-1v0", Make1v0World(p, 1)));
   rows.push_back(Measure(p, set, "sim-2v2", Make2v2World(p, 1)));
-  rows.push_back(MeasureBatch(p, set));
+  rows.push_back(MeasureBatch(p, set, /*batched=*/false));
+  rows.push_back(MeasureBatch(p, set, /*batched=*/true));
   return rows;
+}
+
+Sim2v2BatchRun RunSim2v2Batch(const Params& p, const SimBenchSettings& set, long long per_world,
+                              bool batched) {
+  const StepOptions opt{.noise = set.noise, .referee = false};
+  return RunBatchWorkload(p, opt, BatchWorlds(p, set.batch_worlds), CommandTable(4, 2), per_world,
+                          Threads(set), batched);
 }
 
 }  // namespace stormer::sim
