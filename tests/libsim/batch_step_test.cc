@@ -339,6 +339,13 @@ WorldState RandomWorld(const Params& p, int n, Rng* g) {
     pl.stamina = g->Bernoulli(0.3) ? g->Uniform(0, 200) : g->Uniform(0, p.stamina_max);
     pl.effort = g->Uniform(pl.type.effort_min, pl.type.effort_max);
     pl.recovery = g->Uniform(p.recover_min, 1.0);
+    // Exactly on the stamina model's thresholds and bounds now and then.
+    const double edge = g->Uniform01();
+    if (edge < 0.05) pl.stamina = p.recover_dec_thr * p.stamina_max;
+    if (edge > 0.95) pl.stamina = p.effort_dec_thr * p.stamina_max;
+    if (edge > 0.05 && edge < 0.1) pl.stamina = p.effort_inc_thr * p.stamina_max;
+    if (g->Bernoulli(0.1)) pl.effort = g->Bernoulli(0.5) ? pl.type.effort_min : pl.type.effort_max;
+    if (g->Bernoulli(0.1)) pl.recovery = p.recover_min;
     pl.capacity = g->Bernoulli(0.1) ? 0.0 : g->Uniform(0, p.stamina_capacity);
     if (g->Bernoulli(0.05)) pl.tackle_cycles_left = 1 + static_cast<int>(g->Uniform(0, 9));
     pl.catch_ban_left = g->Bernoulli(0.1) ? 2 : 0;
@@ -445,6 +452,131 @@ TEST(BatchStepTest, SameAsStepAtEveryVectorWidth) {
   }
   EXPECT_EQ(SetBatchLanes(0), widest);
   EXPECT_EQ(BatchLanes(), widest);
+}
+
+// Steps every world of `worlds` once in a batch and by Step with the same commands and compares.
+void ExpectOneStepAgrees(const Params& p, const StepOptions& opt,
+                         const std::vector<WorldState>& worlds,
+                         const std::vector<Command>& commands, const std::string& what) {
+  const int n = static_cast<int>(worlds.size());
+  const int np = worlds[0].num_players;
+  WorldBatch batch(n, np);
+  for (int w = 0; w < n; ++w) batch.Load(w, worlds[w]);
+  std::vector<StepEvents> events(n);
+  StepBatch(p, &batch, commands, opt, events.data());
+  int bad = 0;
+  for (int w = 0; w < n && bad < 5; ++w) {
+    WorldState want = worlds[w];
+    const StepEvents ev = Step(p, &want, std::span<const Command>(&commands[w * np], np), opt);
+    const WorldState got = batch.Get(w);
+    if (StateHash(got) != StateHash(want) || EventsHash(ev) != EventsHash(events[w])) {
+      ADD_FAILURE() << what << ": world " << w << " differs (" << Name(opt) << ")";
+      ++bad;
+    }
+  }
+}
+
+// Balls and players moving near, past, into and out of the four goal posts, from a dense set of
+// positions and velocities: the fast path may take only those that Step moves freely.
+TEST(BatchStepTest, SameAsStepAroundThePosts) {
+  const Params p;
+  const double post_y = 0.5 * p.goal_width + kGoalPostRadius;
+  const double post_x = kPitchHalfLength - kGoalPostRadius;
+  Rng g(99, 4);
+  std::vector<WorldState> worlds;
+  std::vector<Command> commands;
+  for (int i = 0; i < 6000; ++i) {
+    WorldState s = MakeWorld(p, 1 + i);
+    const Vec2 post{g.Bernoulli(0.5) ? post_x : -post_x, g.Bernoulli(0.5) ? post_y : -post_y};
+    auto near = [&](double r) { return post + Vec2{g.Uniform(-r, r), g.Uniform(-r, r)}; };
+    auto vel = [&](double v) { return Vec2::Polar(g.Uniform(0, v), g.Uniform(-kPi, kPi)); };
+    s.ball.vel = vel(3.0);
+    if (i % 2 == 0) {
+      s.ball.pos = near(0.8);
+    } else {
+      // The end of the step within 2 cm of the circle the ball's centre cannot enter.
+      const double r = kGoalPostRadius + p.ball_size + g.Uniform(-0.02, 0.02);
+      s.ball.pos = post + Vec2::Polar(r, g.Uniform(-kPi, kPi)) - s.ball.vel;
+    }
+    s.referee.prev_ball_pos = s.ball.pos;
+    s.referee.stuck_ref = s.ball.pos;
+    // The player stays clear of the ball so that the posts decide.
+    const Vec2 pos = s.ball.pos + Vec2::Polar(g.Uniform(3.0, 4.0), g.Uniform(-kPi, kPi));
+    s.AddPlayer(p, Side::kLeft, 1, g.Bernoulli(0.5) ? near(1.0) + Vec2{0.0, 3.0} : pos,
+                g.Uniform(-kPi, kPi));
+    s.players[0].vel = vel(1.0);
+    worlds.push_back(s);
+    commands.push_back(g.Bernoulli(0.5) ? Command::Dash(100) : Command::None());
+  }
+  for (const StepOptions& opt : {kOptionSets[1], kOptionSets[3]}) {
+    ExpectOneStepAgrees(p, opt, worlds, commands, "near the posts");
+  }
+}
+
+// Worlds on exact boundaries: at rest exactly at the at-rest limit (with -0.0 components, which
+// a moved object loses), stamina exactly at the thresholds, two kicks of exactly equal strength
+// (the first kicker stays the last toucher).
+TEST(BatchStepTest, SameAsStepOnExactBoundaries) {
+  const Params p;
+  std::vector<WorldState> worlds;
+  std::vector<Command> commands;
+  const double limit_ball = kPitchHalfLength - kGoalPostRadius - kGoalPostRadius - p.ball_size;
+  const double limit_player = kPitchHalfLength - kGoalPostRadius - kGoalPostRadius - 0.3;
+  for (double dx : {0.0, -1e-12, 1e-12}) {
+    for (double sx : {1.0, -1.0}) {
+      WorldState s = MakeWorld(p, 3);
+      s.ball.pos = {sx * (limit_ball + dx), -0.0};
+      s.ball.vel = {-0.0, 0.0};
+      s.ball.accel = {0.0, -0.0};
+      s.AddPlayer(p, Side::kRight, 1, {sx * (limit_player + dx), 20.0});
+      s.players[0].accel = {-0.0, -0.0};
+      s.players[0].vel = {0.0, -0.0};
+      worlds.push_back(s);
+      commands.push_back(Command::None());
+      worlds.push_back(s);
+      commands.push_back(Command::Turn(30));
+    }
+  }
+  for (double level : {p.recover_dec_thr, p.effort_dec_thr, p.effort_inc_thr}) {
+    for (double ulp : {-1.0, 0.0, 1.0}) {
+      WorldState s = MakeWorld(p, 4);
+      s.AddPlayer(p, Side::kLeft, 1, {-10.0, 5.0});
+      Player& pl = s.players[0];
+      pl.stamina = std::nextafter(level * p.stamina_max, ulp * 1e9);
+      if (ulp == 0.0) pl.stamina = level * p.stamina_max;
+      pl.effort = pl.type.effort_min + 0.5 * p.effort_dec;
+      pl.recovery = p.recover_min + 0.5 * p.recover_dec;
+      worlds.push_back(s);
+      commands.push_back(Command::None());
+      pl.effort = pl.type.effort_max - 0.5 * p.effort_inc;
+      worlds.push_back(s);
+      commands.push_back(Command::None());
+    }
+  }
+  {
+    // Two kickers facing each other across the ball: equal kicks, the first one counts.
+    WorldState s = MakeWorld(p, 5);
+    s.ball.pos = {10.0, 10.0};
+    s.AddPlayer(p, Side::kLeft, 1, {9.5, 10.0}, 0.0);
+    s.AddPlayer(p, Side::kRight, 1, {10.5, 10.0}, kPi);
+    worlds.push_back(s);
+    commands.push_back(Command::Kick(100, 0));
+    commands.push_back(Command::Kick(100, 0));
+  }
+  // Batches hold one player count: one batch per count.
+  for (int np : {1, 2}) {
+    std::vector<WorldState> ws;
+    std::vector<Command> cs;
+    size_t c = 0;
+    for (const WorldState& s : worlds) {
+      if (s.num_players == np) {
+        ws.push_back(s);
+        cs.insert(cs.end(), commands.begin() + c, commands.begin() + c + np);
+      }
+      c += s.num_players;
+    }
+    for (const StepOptions& opt : kOptionSets) ExpectOneStepAgrees(p, opt, ws, cs, "boundary");
+  }
 }
 
 }  // namespace
