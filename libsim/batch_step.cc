@@ -197,7 +197,7 @@ struct WorldBatch::Impl {
   // Lane flags are 64-bit masks (all ones = true), like the doubles beside them in the lanes.
   std::vector<int64_t> ok;      // [w] on the fast path so far
   std::vector<int64_t> fail;    // [w] the fast path found an uncommon cycle
-  std::vector<int64_t> retry;   // [w] the first noise draw of the current slot was rejected
+  std::vector<int64_t> retry;   // [w] both noise attempts of the current slot were rejected
   std::vector<double> noise_r;  // [w] the current slot's noise radius
   std::vector<int64_t> rest;    // [slot * ns + w], slot 0 = ball, slot k + 1 = player k
   std::vector<int> kicks;       // [w]
@@ -460,8 +460,9 @@ void ApplyDash(const Params& p, const StepOptions& opt, WorldBatch::Impl& b, con
 }
 
 // Step's phase A (intake in player order) and the dashes at step start, for a world on the fast
-// path: writes bank x's generator, ball acceleration, last toucher and the players' pending
-// angles, accelerations, stamina after the dash and state bits.
+// path: writes bank x's generator, ball acceleration and last toucher, and changes the players'
+// pending angles, accelerations, stamina and state bits, which StepBatch has set to their values
+// at step start.
 void Intake(const Params& p, const StepOptions& opt, WorldBatch::Impl& b, const Bank& c, Bank& x,
             int w, const Command* cmds) {
   const int np = b.np;
@@ -477,15 +478,6 @@ void Intake(const Params& p, const StepOptions& opt, WorldBatch::Impl& b, const 
   Dash dashes[WorldState::kMaxPlayers];
   uint32_t dash_mask = 0;
 
-  for (int k = 0; k < np; ++k) {
-    const size_t j = b.J(k, w);
-    x.bits[j] = b.base_bits[j];
-    x.body_pending[j] = c.body[j];
-    x.neck_pending[j] = c.neck[j];
-    x.ax[j] = c.ax[j];
-    x.ay[j] = c.ay[j];
-    x.stamina[j] = c.stamina[j];
-  }
   for (int k = 0; k < np; ++k) {
     const Command& cm = cmds[k];
     const size_t j = b.J(k, w);
@@ -588,7 +580,8 @@ struct SlotModel {
   double decay;           // ball only
 };
 
-// The rejected first noise attempts of one slot, redrawn world by world as PolarNoise does.
+// The lanes whose first two noise attempts were rejected, redrawn world by world as PolarNoise
+// does.
 [[gnu::noinline]] void RetryNoise(int ns, const int64_t* ok, const int64_t* retry,
                                   const double* noise_r, uint64_t* r0, uint64_t* r1, uint64_t* r2,
                                   uint64_t* r3, double* vx, double* vy) {
@@ -683,6 +676,17 @@ BatchStepStats StepBatch(const Params& p, WorldBatch* batch, std::span<const Com
   const Bank& c = b.bank[b.cur];
   Bank& x = b.bank[1 - b.cur];
   BatchStepStats stats;
+
+  // The players' values at step start, for all lanes at once (the intake changes them): state
+  // bits afresh (no tackle lock on the fast path), pending angles = committed ones, the pending
+  // acceleration and the stamina as they are.
+  const size_t m = static_cast<size_t>(b.ns) * np;
+  std::copy_n(b.base_bits.data(), m, x.bits.data());
+  std::copy_n(c.body.data(), m, x.body_pending.data());
+  std::copy_n(c.neck.data(), m, x.neck_pending.data());
+  std::copy_n(c.ax.data(), m, x.ax.data());
+  std::copy_n(c.ay.data(), m, x.ay.data());
+  std::copy_n(c.stamina.data(), m, x.stamina.data());
 
   // Which worlds can be common this cycle, and their intake.
   const bool windless = p.wind_none;

@@ -42,10 +42,30 @@ inline D Splat(double v) {
   return r;
 }
 
+// The mask as an opaque value. GCC turns a blend back into "m != 0 ? a : b", and SSE2 without
+// SSE4.1 has no 64-bit comparison for that "!= 0", so it would split the select into scalar
+// moves; an empty asm that may "change" the mask stops the rewrite. No instruction, no value
+// changes.
+inline M Opaque(M m) {
+#if STORMER_BATCH_LANES == 2 && defined(__x86_64__) && !defined(__SSE4_1__)
+  asm("" : "+x"(m));
+#endif
+  return m;
+}
+
 // m ? a : b per lane, bit for bit.
-inline D Sel(const M& m, const D& a, const D& b) { return (D)(((M)a & m) | ((M)b & ~m)); }
-inline U Sel(const M& m, const U& a, const U& b) { return (U)(((M)a & m) | ((M)b & ~m)); }
-inline M Sel(const M& m, const M& a, const M& b) { return (a & m) | (b & ~m); }
+inline D Sel(const M& mask, const D& a, const D& b) {
+  const M m = Opaque(mask);
+  return (D)(((M)a & m) | ((M)b & ~m));
+}
+inline U Sel(const M& mask, const U& a, const U& b) {
+  const M m = Opaque(mask);
+  return (U)(((M)a & m) | ((M)b & ~m));
+}
+inline M Sel(const M& mask, const M& a, const M& b) {
+  const M m = Opaque(mask);
+  return (a & m) | (b & ~m);
+}
 
 inline D Sqrt(const D& v) {
   D r;
@@ -92,8 +112,9 @@ inline D Uniform01Of(const U& bits) {
 }
 
 // MoveObject up to its motion noise for one slot in every world: the accelerations (clamped),
-// the speed clamp, the first attempt of PolarNoise. A lane whose first attempt is rejected is
-// marked in retry; its velocity is then still the one before noise and noise_r holds the radius.
+// the speed clamp, the first two attempts of PolarNoise. A lane whose two attempts are both
+// rejected is marked in retry; its velocity is then still the one before noise and noise_r holds
+// the radius.
 template <bool kNoise, bool kPlayer>
 inline void MoveSlot(int ns, const Slot& s, const SlotModel& m, uint64_t* r0, uint64_t* r1,
                      uint64_t* r2, uint64_t* r3, int64_t* retry, double* noise_r, double* vaa_x,
@@ -145,13 +166,27 @@ inline void MoveSlot(int ns, const Slot& s, const SlotModel& m, uint64_t* r0, ui
       const D speed = Sel(accel & ~over, speed1, Sqrt(x2 * x2 + y2 * y2));
       const D radius_n = Abs(rand * speed);
       const M draw = enter & ~(radius_n < 1e-10);
-      U s0 = LdU(r0 + w), s1 = LdU(r1 + w), s2 = LdU(r2 + w), s3 = LdU(r3 + w);
-      const D u1 = Uniform01Of(NextU64(s0, s1, s2, s3));
-      const D u2 = Uniform01Of(NextU64(s0, s1, s2, s3));
-      const D qx = 2.0 * u1 - 1.0;
-      const D qy = 2.0 * u2 - 1.0;
-      const D q2 = qx * qx + qy * qy;
-      const M accept = ~(q2 >= 1.0);
+      // Two candidate pairs of draws: the first inside the unit disc is PolarNoise's point; a
+      // lane with both outside continues in RetryNoise from the state after both.
+      const U s0 = LdU(r0 + w), s1 = LdU(r1 + w), s2 = LdU(r2 + w), s3 = LdU(r3 + w);
+      U t0 = s0, t1 = s1, t2 = s2, t3 = s3;
+      const D u1 = Uniform01Of(NextU64(t0, t1, t2, t3));
+      const D u2 = Uniform01Of(NextU64(t0, t1, t2, t3));
+      U v0 = t0, v1 = t1, v2 = t2, v3 = t3;
+      const D u3 = Uniform01Of(NextU64(v0, v1, v2, v3));
+      const D u4 = Uniform01Of(NextU64(v0, v1, v2, v3));
+      const D ax1 = 2.0 * u1 - 1.0;
+      const D ay1 = 2.0 * u2 - 1.0;
+      const D q1 = ax1 * ax1 + ay1 * ay1;
+      const D ax2 = 2.0 * u3 - 1.0;
+      const D ay2 = 2.0 * u4 - 1.0;
+      const D q2b = ax2 * ax2 + ay2 * ay2;
+      const M first = ~(q1 >= 1.0);
+      const M second = ~(q2b >= 1.0);
+      const M accept = first | second;
+      const D qx = Sel(first, ax1, ax2);
+      const D qy = Sel(first, ay1, ay2);
+      const D q2 = Sel(first, q1, q2b);
       const D kq = radius_n * Sqrt(q2);
       // PolarNoise's {} for a radius below 1e-10 is still added (+0.0 turns -0.0 into +0.0).
       const M add = enter & (~draw | accept);
@@ -159,10 +194,12 @@ inline void MoveSlot(int ns, const Slot& s, const SlotModel& m, uint64_t* r0, ui
       y3 = Sel(add, y2 + Sel(draw, kq * qy, zero), y2);
       St(retry + w, draw & ~accept);
       St(noise_r + w, radius_n);
-      St(r0 + w, Sel(draw, s0, LdU(r0 + w)));
-      St(r1 + w, Sel(draw, s1, LdU(r1 + w)));
-      St(r2 + w, Sel(draw, s2, LdU(r2 + w)));
-      St(r3 + w, Sel(draw, s3, LdU(r3 + w)));
+      const M after_first = draw & first;
+      const M after_both = draw & ~first;
+      St(r0 + w, Sel(after_first, t0, Sel(after_both, v0, s0)));
+      St(r1 + w, Sel(after_first, t1, Sel(after_both, v1, s1)));
+      St(r2 + w, Sel(after_first, t2, Sel(after_both, v2, s2)));
+      St(r3 + w, Sel(after_first, t3, Sel(after_both, v3, s3)));
     }
     St(s.out_vx + w, x3);
     St(s.out_vy + w, y3);

@@ -16,7 +16,7 @@ namespace stormer::sim {
 namespace {
 
 constexpr int kTableSize = 64;
-constexpr int kBatchChunk = 16;  // worlds per WorldBatch in sim-2v2-batch
+constexpr int kMaxBatchChunk = 32;  // worlds per WorldBatch in sim-2v2-batch, at most
 
 using Clock = std::chrono::steady_clock;
 
@@ -119,7 +119,7 @@ std::vector<WorldState> BatchWorlds(const Params& p, int worlds) {
 }
 
 // One run of the batch workload: every world `per_world` cycles, on `threads` OpenMP threads,
-// by StepBatch over chunks of kBatchChunk worlds or by Step world by world.
+// by StepBatch over chunks of worlds or by Step world by world.
 Sim2v2BatchRun RunBatchWorkload(const Params& p, const StepOptions& opt,
                                 const std::vector<WorldState>& starts,
                                 const std::vector<Command>& table, long long per_world, int threads,
@@ -128,11 +128,16 @@ Sim2v2BatchRun RunBatchWorkload(const Params& p, const StepOptions& opt,
   std::vector<WorldState> ends(worlds);
   long long fast = 0;
   if (batched) {
-    const int chunks = (worlds + kBatchChunk - 1) / kBatchChunk;
+    // Chunks of up to 32 worlds (larger batches amortise the per-slot loops, and 32 worlds keep
+    // a batch's arrays in the first-level cache), a multiple of 8 (the widest vector) and at
+    // least one per thread. Per-world results do not depend on the chunking.
+    const int per_thread = (worlds + threads - 1) / threads;
+    const int chunk = std::max(1, std::min(kMaxBatchChunk, (per_thread + 7) / 8 * 8));
+    const int chunks = (worlds + chunk - 1) / chunk;
 #pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : fast)
     for (int c = 0; c < chunks; ++c) {
-      const int first = c * kBatchChunk;
-      const int n = std::min(kBatchChunk, worlds - first);
+      const int first = c * chunk;
+      const int n = std::min(chunk, worlds - first);
       fast += RunBatch(p, opt, &starts[first], n, table, per_world, &ends[first]);
     }
   } else {

@@ -1,7 +1,8 @@
 // Simulator throughput: cycles per second of Step for (a) one player and the ball, (b) a 2v2
 // world with noise on one thread, and a batch of independent 2v2 worlds on `threads` OpenMP
 // threads stepped (c) world by world with Step ("sim-2v2-loop") and (d) with StepBatch over
-// chunks of 16 worlds, one WorldBatch per chunk ("sim-2v2-batch"). Both batch rows step the
+// chunks of up to 32 worlds, one WorldBatch per chunk and at least one chunk per thread
+// ("sim-2v2-batch"). Both batch rows step the
 // same worlds with the same commands and restarts, so their checksums are equal whatever the
 // thread count. Commands come from a precomputed table so that only the stepping is timed;
 // every 128 cycles a world is reset to its start state, keeping its RNG, so that it stays in
