@@ -80,6 +80,13 @@ inline D Abs(const D& v) { return (D)((M)v & 0x7FFFFFFFFFFFFFFFLL); }
 inline D Min(const D& a, const D& b) { return Sel(b < a, b, a); }
 inline D Max(const D& a, const D& b) { return Sel(a < b, b, a); }
 
+// Whether any lane's mask is set.
+inline bool Any(const M& m) {
+  int64_t any = 0;
+  for (int i = 0; i < L; ++i) any |= m[i];
+  return any != 0;
+}
+
 inline U Rotl(const U& x, int k) { return (x << k) | (x >> (64 - k)); }
 
 // One xoshiro256** output and state advance, as Rng::NextU64, in every lane. The
@@ -142,18 +149,33 @@ inline void MoveSlot(int ns, const Slot& s, const SlotModel& m, uint64_t* r0, ui
     const D a_y = LdD(s.ay + w);
     const M still = (x0 == 0.0) & (y0 == 0.0) & (a_x == 0.0) & (a_y == 0.0);
     St(s.rest + w, still & (Abs(LdD(s.px + w)) < kPostX - kGoalPostRadius - radius));
-    // vel += accel (clamped to accel_max), then the speed clamp.
+    // vel += accel (clamped to accel_max), then the speed clamp. A square root or division
+    // that no lane of the group needs is skipped (the dividers are the bottleneck here).
     const M accel = (a_x != 0.0) | (a_y != 0.0);
     const D a2 = a_x * a_x + a_y * a_y;
-    const D scale = amax / Sqrt(a2);
     const M clamp = a2 > amax * amax;
-    const D x1 = Sel(accel, x0 + Sel(clamp, a_x * scale, a_x), x0);
-    const D y1 = Sel(accel, y0 + Sel(clamp, a_y * scale, a_y), y0);
-    const D speed1 = Sqrt(x1 * x1 + y1 * y1);
-    const M over = accel & (speed1 > smax);
-    const D f = smax / speed1;
-    const D x2 = Sel(over, x1 * f, x1);
-    const D y2 = Sel(over, y1 * f, y1);
+    D dx = a_x;
+    D dy = a_y;
+    if (Any(clamp)) {
+      const D scale = amax / Sqrt(a2);
+      dx = Sel(clamp, a_x * scale, a_x);
+      dy = Sel(clamp, a_y * scale, a_y);
+    }
+    const D x1 = Sel(accel, x0 + dx, x0);
+    const D y1 = Sel(accel, y0 + dy, y0);
+    D speed1 = zero;
+    M over = accel & ~accel;
+    D x2 = x1;
+    D y2 = y1;
+    if (Any(accel)) {
+      speed1 = Sqrt(x1 * x1 + y1 * y1);
+      over = accel & (speed1 > smax);
+      if (Any(over)) {
+        const D f = smax / speed1;
+        x2 = Sel(over, x1 * f, x1);
+        y2 = Sel(over, y1 * f, y1);
+      }
+    }
     if constexpr (!kPlayer) {
       St(vaa_x + w, x2);
       St(vaa_y + w, y2);
@@ -163,7 +185,9 @@ inline void MoveSlot(int ns, const Slot& s, const SlotModel& m, uint64_t* r0, ui
     if constexpr (kNoise) {
       const M enter = (rand > 0.0) & ((x2 != 0.0) | (y2 != 0.0));
       // The speed MoveObject knows (after an unclamped acceleration) or computes.
-      const D speed = Sel(accel & ~over, speed1, Sqrt(x2 * x2 + y2 * y2));
+      const M known = accel & ~over;
+      D speed = speed1;
+      if (Any(enter & ~known)) speed = Sel(known, speed1, Sqrt(x2 * x2 + y2 * y2));
       const D radius_n = Abs(rand * speed);
       const M draw = enter & ~(radius_n < 1e-10);
       // Two candidate pairs of draws: the first inside the unit disc is PolarNoise's point; a
