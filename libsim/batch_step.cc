@@ -8,8 +8,9 @@
 // FMA), compares and selects; every branch of Step becomes a select between the values both
 // sides would have, so the lane of a world gets exactly the bits Step would.
 //
-// Layout: player slot k of world w is element k * n + w of each player array, so that a loop
-// over worlds for one slot (and a loop over all players of all worlds) reads contiguous memory.
+// Layout: player slot k of world w is element k * ns + w of each player array (ns: the number
+// of worlds rounded up to a multiple of 8, the widest vector), so that a loop over worlds for one
+// slot (and a loop over all players of all worlds) reads contiguous memory.
 // The mutable arrays come in two banks: a cycle reads bank `cur` and writes bank `1 - cur` for
 // every world, then worlds that leave the fast path are stepped by Step from bank `cur` (still
 // untouched) into bank `1 - cur`, and the banks swap. What the fast path never changes (play
@@ -114,17 +115,12 @@ bool FastCommand(const Command& c) {
          c.type == CommandType::kTurn || c.type == CommandType::kKick;
 }
 
-// ---- Lanes: one world per lane ---------------------------------------------------------------
-//
-// The lane loops use the compilers' generic vector types (GCC and Clang vector extensions): a
-// vector of L doubles, a vector of L 64-bit masks (all ones = true) and of L 64-bit words, with
-// every select an explicit blend, so that no lane's branch becomes a jump and nothing depends on
-// what an auto-vectoriser manages. Only + - * / and sqrt touch doubles.
+// ---- Lanes: one world per lane (the loops are in batch_step_lanes.inc) -----------------------
 
 constexpr int kMaxLanes = 8;  // arrays are padded to a multiple of this
 
-// The helpers below pass vectors by value; they are always inlined, so no vector ever crosses a
-// call and GCC's note that such calls' ABI depends on the instruction set does not apply.
+// The lane helpers pass vectors by value between functions of one instruction set that inline
+// into each other; GCC's note that such calls' ABI depends on the instruction set does not apply.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif

@@ -13,9 +13,13 @@
 // How: a world whose cycle is a common one — play_on, nobody holds the ball, no tackle lock,
 // no wind, every body command a none, dash, turn or kick (turn_neck with any of them) — goes
 // through the fast path: the command intake per world (it calls the same libm functions with
-// the same arguments as Step), then the motion of each object slot as a loop over worlds that
-// the compiler vectorises (the first PolarNoise attempt included; rejected draws are redrawn
-// per world), the stamina model as one loop over all players of all worlds. The fast path
+// the same arguments as Step), then the motion of each object slot as a loop over worlds in
+// vector lanes (the first two PolarNoise attempts included; the rare lane that rejects both
+// redraws alone), the overlap test, the referees' memory and the stamina model likewise. The
+// lane loops run 8 worlds at a time with AVX-512, 4 with AVX2, 2 otherwise (BatchLanes), with
+// the same bits at every width: lanes only add, subtract, multiply, divide, take square roots,
+// compare and select, all exact in IEEE arithmetic, and the build forbids FMA contraction. The
+// fast path
 // keeps its results aside until it knows the cycle was common after all: an object moving near
 // a goal post, two objects overlapping after the motion, a ball over a line or a drop ball
 // from the stuck referee (when the referee is on) send the world, like every world that was

@@ -104,7 +104,8 @@ long long RunBatch(const Params& p, const StepOptions& opt, const WorldState* st
         batch.Load(w, restart);
       }
     }
-    const std::span<const Command> c(&rows[(t % kTableSize) * n * np], static_cast<size_t>(n) * np);
+    const std::span<const Command> c(rows.data() + (t % kTableSize) * n * np,
+                                     static_cast<size_t>(n) * np);
     fast += StepBatch(p, &batch, c, opt).fast;
   }
   for (int w = 0; w < n; ++w) batch.Store(w, &ends[w]);

@@ -214,7 +214,7 @@ double RunLockstep(const Params& p, const StepOptions& opt, std::vector<WorldSta
     fast += StepBatch(p, &batch, commands, opt, events.data()).fast;
     for (int w = 0; w < n; ++w) {
       const StepEvents want =
-          Step(p, &worlds[w], std::span<const Command>(&commands[w * np], np), opt);
+          Step(p, &worlds[w], std::span<const Command>(commands.data() + w * np, np), opt);
       const WorldState got = batch.Get(w);
       const std::string where = what + ", world " + std::to_string(w) + ", cycle " +
                                 std::to_string(t) + " (" + Name(opt) + ")";
@@ -406,7 +406,7 @@ double RandomStatesAgree(int rounds, uint64_t seed) {
       fast += StepBatch(p, &batch, commands, opt, events.data()).fast;
       for (int w = 0; w < kWorlds; ++w) {
         const StepEvents want =
-            Step(p, &worlds[w], std::span<const Command>(&commands[w * np], np), opt);
+            Step(p, &worlds[w], std::span<const Command>(commands.data() + w * np, np), opt);
         const WorldState got = batch.Get(w);
         h_scalar = Mix(Mix(h_scalar, StateHash(worlds[w])), EventsHash(want));
         h_batch = Mix(Mix(h_batch, StateHash(got)), EventsHash(events[w]));
@@ -467,7 +467,8 @@ void ExpectOneStepAgrees(const Params& p, const StepOptions& opt,
   int bad = 0;
   for (int w = 0; w < n && bad < 5; ++w) {
     WorldState want = worlds[w];
-    const StepEvents ev = Step(p, &want, std::span<const Command>(&commands[w * np], np), opt);
+    const StepEvents ev =
+        Step(p, &want, std::span<const Command>(commands.data() + w * np, np), opt);
     const WorldState got = batch.Get(w);
     if (StateHash(got) != StateHash(want) || EventsHash(ev) != EventsHash(events[w])) {
       ADD_FAILURE() << what << ": world " << w << " differs (" << Name(opt) << ")";
