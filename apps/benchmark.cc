@@ -206,14 +206,20 @@ int main(int argc, char** argv) {
       }
       for (const stormer::sim::SimBenchRow& r : stormer::sim::RunSimBenchmarks(params, settings)) {
         if (json) {
-          rows.push_back({{"task", r.task},
-                          {"threads", r.threads},
-                          {"cycles", r.cycles},
-                          {"seconds", r.seconds},
-                          {"cycles_per_s", r.cycles_per_s}});
+          nlohmann::ordered_json row = {{"task", r.task},
+                                        {"threads", r.threads},
+                                        {"cycles", r.cycles},
+                                        {"seconds", r.seconds},
+                                        {"cycles_per_s", r.cycles_per_s}};
+          if (r.task == "sim-2v2-batch") row["fast_fraction"] = r.fast_fraction;
+          rows.push_back(std::move(row));
         } else {
-          std::printf("%-16s %8d %14.0f %16.4g\n", r.task.c_str(), r.threads, r.cycles,
+          std::printf("%-16s %8d %14.0f %16.4g", r.task.c_str(), r.threads, r.cycles,
                       r.cycles_per_s);
+          if (r.task == "sim-2v2-batch") {
+            std::printf("   (%.1f%% of world-cycles on the fast path)", 100.0 * r.fast_fraction);
+          }
+          std::printf("\n");
         }
       }
       // Full skill decisions from real world states, where lookahead spends the simulator's
