@@ -8,9 +8,10 @@
 // non-terminal successor with FailureRisk r costs r * 1 + (1 - r) * (c_step + J).
 //
 // This is the hot path of RTDP, fitted value iteration, evaluation and the learned skills (the
-// kick has 536 actions). Successors, classifications and features are computed in parallel over
-// actions (each thread writes its own slot), then each value net evaluates all its candidates in
-// one batched forward pass, then a serial argmin. Results are bit-identical for any thread count,
+// kick has 536 actions). Successors (batched by the MDP when it offers Successors, see
+// rl::BatchSuccessorMdp), classifications and features are computed in parallel over actions
+// (each thread writes its own slots), then each value net evaluates all its candidates in one
+// batched forward pass, then a serial argmin. Results are bit-identical for any thread count,
 // and Evaluate allocates nothing after the first call.
 #pragma once
 

@@ -14,8 +14,11 @@
 // Determinism: forward and backward are written as fixed-order column updates (no Eigen matrix
 // products, whose kernel and blocking depend on the matrix sizes), so a column's output is
 // bit-identical whether it is computed alone or inside a batch of any size, and the results do
-// not depend on the number of threads. Nothing here allocates once a NetWorkspace is large
-// enough; a forward pass never throws (shape errors are debug assertions).
+// not depend on the number of threads. The forward pass runs tiles of 8 columns with the
+// columns in SIMD lanes (AVX-512, AVX2 or baseline code, chosen at run time): every lane does
+// the column's operations in the column's order, so this changes no bit either. Nothing here
+// allocates once a NetWorkspace is large enough; a forward pass never throws (shape errors are
+// debug assertions).
 #pragma once
 
 #include <Eigen/Core>
