@@ -143,19 +143,6 @@ constexpr int kForwardTile = 8;
 // Largest layer the tiled pass keeps on the stack; wider nets use the column pass.
 constexpr int kMaxTileUnits = 128;
 
-// f(z) of one unit, written without branches so that loops over units and columns vectorise.
-[[gnu::always_inline]] inline double ActivateUnit(Activation act, double z) {
-  switch (act) {
-    case Activation::kLinear:
-      return z;
-    case Activation::kTanh:
-      return DetTanh(std::clamp(z, -kTanhClip, kTanhClip));
-    case Activation::kLogistic:
-      return DetLogistic(std::clamp(z, -kLogisticClip, kLogisticClip));
-  }
-  return z;
-}
-
 // One layer over one column: z = b + sum_k W(:,k) * a(k), accumulated in k order, then the
 // activation.
 void ColumnLayer(const double* w, const double* b, int n_in, int n_out, Activation act,
@@ -166,7 +153,7 @@ void ColumnLayer(const double* w, const double* b, int n_in, int n_out, Activati
     const double* wk = w + static_cast<Eigen::Index>(k) * n_out;
     for (int i = 0; i < n_out; ++i) z[i] += ak * wk[i];
   }
-  for (int i = 0; i < n_out; ++i) z[i] = ActivateUnit(act, z[i]);
+  for (int i = 0; i < n_out; ++i) z[i] = Activate(act, z[i]);
 }
 
 // One layer over a tile of kForwardTile columns held unit-major (a[k * kForwardTile + j] is

@@ -30,11 +30,13 @@
 #include <type_traits>
 #include <vector>
 
+#include "libsim/step_kernels.h"
+
 namespace stormer::sim {
 
-namespace {
+using namespace kernels;  // NOLINT: the cycle's pieces, shared with Step
 
-constexpr double kPostX = kPitchHalfLength - kGoalPostRadius;  // post centre |x|, as Step's
+namespace {
 
 static_assert(sizeof(Rng) == 4 * sizeof(uint64_t) && std::is_trivially_copyable_v<Rng>,
               "the batch keeps a world's generator as its four state words");
@@ -43,23 +45,9 @@ Rng RngOf(uint64_t a, uint64_t b, uint64_t c, uint64_t d) {
   return std::bit_cast<Rng>(std::array<uint64_t, 4>{a, b, c, d});
 }
 
-double Clamp(double v, double lo, double hi) { return std::min(hi, std::max(lo, v)); }
-
 // ---- Scalar helpers (Step's, for one world) -------------------------------------------------
-
-// The server's polar noise by rejection from the unit disc, as Step draws it.
-Vec2 PolarNoise(Rng* rng, double max_r) {
-  const double m = std::fabs(max_r);
-  if (m < 1e-10) return {};
-  for (;;) {
-    const double x = 2.0 * rng->Uniform01() - 1.0;
-    const double y = 2.0 * rng->Uniform01() - 1.0;
-    const double r2 = x * x + y * y;
-    if (r2 >= 1.0) continue;
-    const double k = m * std::sqrt(r2);
-    return {k * x, k * y};
-  }
-}
+// Clamp, PolarNoise, ClampLeg, DirRate, LegDirection and kPostX are Step's own
+// (step_kernels.h); these take a side instead of a player.
 
 double PlayerRand(const Params& p, bool left) {
   double r = p.player_rand;
@@ -77,38 +65,8 @@ double SlownessOnTop(const Params& p, bool left) {
   return left ? p.slowness_on_top_for_left_team : p.slowness_on_top_for_right_team;
 }
 
-struct Leg {
-  bool active;
-  double power;  // clamped dash power
-  double dir;    // clamped and rounded direction, deg
-};
-struct Dash {
-  Leg left, right;
-};
-
-Leg ClampLeg(const Params& p, const DashLeg& leg) {
-  if (!leg.active) return {false, 0.0, 0.0};
-  double dir = Clamp(leg.dir, p.min_dash_angle, p.max_dash_angle);
-  if (dir != 0.0 && p.dash_angle_step > 1e-10) {
-    dir = p.dash_angle_step * std::rint(dir / p.dash_angle_step);
-  }
-  return {true, Clamp(leg.power, p.min_dash_power, p.max_dash_power), dir};
-}
-
-double DirRate(const Params& p, double dir_deg) {
-  const double a = std::fabs(dir_deg);
-  double r;
-  if (a <= 90.0) {
-    r = p.side_dash_rate + (1.0 - p.side_dash_rate) * (1.0 - a / 90.0);
-  } else {
-    r = p.back_dash_rate - (p.back_dash_rate - p.side_dash_rate) * (1.0 - (a - 90.0) / 90.0);
-  }
-  return Clamp(r, 0.0, 1.0);
-}
-
-Vec2 LegDirection(Vec2 body_u, double body, double dir_deg) {
-  return dir_deg == 0.0 ? body_u : Vec2::Polar(1.0, body + Deg2Rad(dir_deg));
-}
+using Leg = PendingLeg;
+using Dash = PendingDash;
 
 bool FastCommand(const Command& c) {
   return c.type == CommandType::kNone || c.type == CommandType::kDash ||
