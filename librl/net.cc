@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -165,20 +166,22 @@ void ColumnLayer(const double* w, const double* b, int n_in, int n_out, Activati
     !defined(__SANITIZE_ADDRESS__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
-void TileLayer(const double* w, const double* b, int n_in, int n_out, Activation act,
-               const double* a, double* z) {
+void TileLayer(const double* __restrict w, const double* __restrict b, int n_in, int n_out,
+               Activation act, const double* __restrict a, double* __restrict z) {
   constexpr int T = kForwardTile;
+  // Unit by unit, the tile's sums in one vector register: b + a_0 w_0 + a_1 w_1 + ... in input
+  // order, the order of ColumnLayer.
+  // A GCC vector of the tile's columns (lowered to the clone's widest registers).
+  using Lanes = double __attribute__((vector_size(T * sizeof(double))));
   for (int i = 0; i < n_out; ++i) {
-    for (int j = 0; j < T; ++j) z[i * T + j] = b[i];
-  }
-  for (int k = 0; k < n_in; ++k) {
-    const double* ak = a + k * T;
-    const double* wk = w + static_cast<Eigen::Index>(k) * n_out;
-    for (int i = 0; i < n_out; ++i) {
-      const double wki = wk[i];
-      double* zi = z + i * T;
-      for (int j = 0; j < T; ++j) zi[j] += ak[j] * wki;
+    Lanes acc;
+    for (int j = 0; j < T; ++j) acc[j] = b[i];  // a broadcast (keeps a bias of -0 exact)
+    for (int k = 0; k < n_in; ++k) {
+      Lanes ak;
+      std::memcpy(&ak, a + k * T, sizeof ak);
+      acc += ak * w[static_cast<Eigen::Index>(k) * n_out + i];
     }
+    std::memcpy(z + i * T, &acc, sizeof acc);
   }
   const int m = n_out * T;
   switch (act) {
@@ -201,8 +204,8 @@ void TileLayer(const double* w, const double* b, int n_in, int n_out, Activation
 
 }  // namespace
 
-void Net::ForwardInto(const Eigen::Ref<const Eigen::MatrixXd>& inputs, int n,
-                      NetWorkspace* ws) const {
+void Net::ForwardInto(const Eigen::Ref<const Eigen::MatrixXd>& inputs, int n, NetWorkspace* ws,
+                      bool hidden) const {
   assert(inputs.rows() == num_inputs() && inputs.cols() >= n);
   ws->Reserve(*this, n);
   // Input scaling.
@@ -233,9 +236,11 @@ void Net::ForwardInto(const Eigen::Ref<const Eigen::MatrixXd>& inputs, int n,
       const int n_out = sizes_[l + 1];
       TileLayer(params_.data() + weight_offset_[l], params_.data() + bias_offset_[l], sizes_[l],
                 n_out, activations_[l], tile_in, tile_out);
-      Eigen::MatrixXd& act = ws->act_[l + 1];
-      for (int j = 0; j < cols; ++j) {
-        for (int i = 0; i < n_out; ++i) act(i, j0 + j) = tile_out[i * T + j];
+      if (hidden || l + 1 == num_layers()) {
+        Eigen::MatrixXd& act = ws->act_[l + 1];
+        for (int j = 0; j < cols; ++j) {
+          for (int i = 0; i < n_out; ++i) act(i, j0 + j) = tile_out[i * T + j];
+        }
       }
       std::copy(tile_out, tile_out + n_out * T, tile_in);
     }
@@ -258,7 +263,7 @@ void Net::Forward(const Eigen::Ref<const Eigen::MatrixXd>& inputs,
                   Eigen::Ref<Eigen::MatrixXd> outputs, NetWorkspace* ws) const {
   const int n = static_cast<int>(inputs.cols());
   assert(outputs.rows() == num_outputs() && outputs.cols() == n);
-  ForwardInto(inputs, n, ws);
+  ForwardInto(inputs, n, ws, /*hidden=*/false);
   outputs = ws->act_.back().leftCols(n);
 }
 

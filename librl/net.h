@@ -155,8 +155,10 @@ class Net {
   friend bool operator==(const Net& a, const Net& b);
 
  private:
-  // Runs the forward pass of n columns into ws->act_.
-  void ForwardInto(const Eigen::Ref<const Eigen::MatrixXd>& inputs, int n, NetWorkspace* ws) const;
+  // Runs the forward pass of n columns into ws->act_: every layer's activations when `hidden`
+  // (what Backward needs), else only the input's and the output layer's.
+  void ForwardInto(const Eigen::Ref<const Eigen::MatrixXd>& inputs, int n, NetWorkspace* ws,
+                   bool hidden = true) const;
   double Backward(const Eigen::Ref<const Eigen::MatrixXd>& targets, const double* pattern_weights,
                   int n, Eigen::Ref<Eigen::VectorXd> grad, NetWorkspace* ws) const;
 

@@ -235,10 +235,16 @@ struct Kinematics {
   if (accel.x != 0.0 || accel.y != 0.0) {
     const double a2 = accel.R2();
     vel += (a2 > m.accel_max * m.accel_max) ? accel * (m.accel_max / std::sqrt(a2)) : accel;
-    speed = vel.R();
-    if (speed > m.speed_max) {
-      vel *= m.speed_max / speed;
-      speed = -1.0;  // recompute: the scaled length may differ from speed_max in the last bit
+    // |v| > speed_max by the square root only near the limit: |v|^2 below the limit's square
+    // with a relative margin of 1e-9 is certainly no faster (and |v| is then taken only if the
+    // noise needs it); the same decision and the same |v| as the test by |v| alone.
+    const double limit = m.speed_max * (1.0 - 1e-9);
+    if (!(m.speed_max > 0.0 && vel.R2() <= limit * limit)) {
+      speed = vel.R();
+      if (speed > m.speed_max) {
+        vel *= m.speed_max / speed;
+        speed = -1.0;  // recompute: the scaled length may differ from speed_max in the last bit
+      }
     }
   }
   if (vel_after_accel) *vel_after_accel = vel;

@@ -2,6 +2,8 @@
 #include "skills/kick/kick_mdp.h"
 
 #include <algorithm>
+#include <array>
+#include <cassert>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -16,6 +18,26 @@ namespace stormer::skills {
 namespace {
 
 constexpr uint64_t kResetStream = 0x4B49434B;  // "KICK"
+
+sim::Command GridCommand(int a) {
+  if (a < kKickNumKicks) {
+    const double dir = -180.0 + 3.6 * (a / 5);
+    const double power = 20.0 * (a % 5 + 1);
+    return sim::Command::Kick(power, dir);
+  }
+  return sim::Command::Turn(-180.0 + 10.0 * (a - kKickNumKicks));
+}
+
+// The grid's commands, built once: a decision's successors read them in place instead of
+// building 536 commands of 112 bytes each.
+const std::array<sim::Command, kKickNumActions>& GridCommands() {
+  static const std::array<sim::Command, kKickNumActions> table = [] {
+    std::array<sim::Command, kKickNumActions> t;
+    for (int a = 0; a < kKickNumActions; ++a) t[a] = GridCommand(a);
+    return t;
+  }();
+  return table;
+}
 
 }  // namespace
 
@@ -33,12 +55,7 @@ std::string KickTaskName(int speed_class) {
 }
 
 sim::Command KickActionCommand(int a) {
-  if (a < kKickNumKicks) {
-    const double dir = -180.0 + 3.6 * (a / 5);
-    const double power = 20.0 * (a % 5 + 1);
-    return sim::Command::Kick(power, dir);
-  }
-  return sim::Command::Turn(-180.0 + 10.0 * (a - kKickNumKicks));
+  return a >= 0 && a < kKickNumActions ? GridCommands()[a] : GridCommand(a);
 }
 
 KickMdp::KickMdp(const sim::Params& params, const KickMdpSettings& settings)
@@ -61,6 +78,32 @@ KickMdp::KickMdp(const sim::Params& params, const KickMdpSettings& settings)
   const bool usable = tol > 0.0 && tol < 80.0;
   tan_inside_ = usable ? tan_tol * (1.0 - 1e-9) : -1.0;
   tan_outside_ = usable ? tan_tol * (1.0 + 1e-9) : std::numeric_limits<double>::infinity();
+  SetSpeedWindow();
+}
+
+void KickMdp::SetSpeedWindow() {
+  // The window ||u| - v*| <= tol is |u| in [v* - tol, v* + tol]. Squared thresholds with a
+  // relative margin of 1e-9 on the speeds (far beyond the rounding of the square root, the
+  // subtraction and these products) decide every |u|^2 outside the margins; inside them
+  // IsSuccess takes the square root and the exact test.
+  const double lo = settings_.target_speed - settings_.speed_tolerance;
+  const double hi = settings_.target_speed + settings_.speed_tolerance;
+  const bool usable = std::isfinite(lo) && std::isfinite(hi) && hi > 0.0 && lo <= hi;
+  if (!usable) {  // everything by the exact test
+    in_lo2_ = 1.0;
+    in_hi2_ = 0.0;
+    out_lo2_ = -1.0;
+    out_hi2_ = std::numeric_limits<double>::infinity();
+    return;
+  }
+  const double in_lo = lo > 0.0 ? lo * (1.0 + 1e-9) : 0.0;
+  const double in_hi = hi * (1.0 - 1e-9);
+  in_lo2_ = lo > 0.0 ? in_lo * in_lo : -1.0;
+  in_hi2_ = in_hi * in_hi;
+  const double out_lo = lo * (1.0 - 1e-9);
+  out_lo2_ = lo > 0.0 ? out_lo * out_lo : -1.0;
+  const double out_hi = hi * (1.0 + 1e-9);
+  out_hi2_ = out_hi * out_hi;
 }
 
 KickState KickMdp::Reset(uint64_t seed) const {
@@ -92,7 +135,14 @@ double KickMdp::RelativeDistance(const State& s) const {
 }
 
 bool KickMdp::IsSuccess(const State& s, sim::Vec2 u) const {
-  if (std::fabs(u.R() - settings_.target_speed) > settings_.speed_tolerance) return false;
+  // The speed window, by |u|^2 outside the thresholds' margins (SetSpeedWindow) and by the
+  // exact test inside them.
+  const double u2 = u.R2();
+  if (u2 < out_lo2_ || u2 > out_hi2_) return false;
+  if (!(u2 >= in_lo2_ && u2 <= in_hi2_) &&
+      std::fabs(u.R() - settings_.target_speed) > settings_.speed_tolerance) {
+    return false;
+  }
   // |angle(u)| <= tolerance, decided by |u.y| / u.x against tan(tolerance) where that is
   // certain (a relative margin of 1e-9, far beyond the rounding of atan2 and tan), by atan2
   // itself only in the margin: the same answer as the atan2 test, mostly without the atan2.
@@ -122,8 +172,21 @@ void KickMdp::Transition(const State& s, const sim::Command& c, bool noise, uint
 }
 
 void KickMdp::Successors(const State& s, int first, int count, State* out) const {
-  const std::span<sim::Command> commands = MoveCommandBuffer(count);
-  for (int i = 0; i < count; ++i) commands[i] = ActionCommand(s, first + i);
+  // The grid's commands in place; a range reaching the exact final kick reads the calling
+  // thread's copy of the grid, whose last slot takes this state's exact kick.
+  assert(first >= 0 && count >= 0 && first + count <= NumActions());
+  std::span<const sim::Command> commands;
+  if (first + count <= kKickNumActions) {
+    commands = std::span<const sim::Command>(GridCommands().data() + first, count);
+  } else {
+    thread_local std::vector<sim::Command> buffer;
+    if (buffer.empty()) {
+      buffer.assign(GridCommands().begin(), GridCommands().end());
+      buffer.emplace_back();
+    }
+    buffer[kKickExactAction] = ActionCommand(s, kKickExactAction);
+    commands = std::span<const sim::Command>(buffer.data() + first, count);
+  }
   const sim::ModelBatch& batch =
       MoveModelSuccessors(params_, s.player, nullptr, s.ball, s.t, commands);
   const sim::KickModel kick = sim::KickModelOf(params_, s.player, s.ball);

@@ -200,7 +200,10 @@ class KickMdp {
   const sim::Params& params() const { return params_; }
   const KickMdpSettings& settings() const { return settings_; }
   /// Sets v* (the kick skill serves any requested speed with its class's MDP object).
-  void set_target_speed(double speed) { settings_.target_speed = speed; }
+  void set_target_speed(double speed) {
+    settings_.target_speed = speed;
+    SetSpeedWindow();
+  }
 
   static constexpr int kK4Sectors = 9;  // 20-degree sectors of |target - body| in [0, 180]
 
@@ -214,6 +217,9 @@ class KickMdp {
   // P(S-) of the noisy version of model successor `next`: the ball displaced by kick noise of
   // radius <= kick_noise and motion noise of radius <= motion_noise (fixed quadrature).
   double NoisyFailureRisk(const State& next, double kick_noise, double motion_noise) const;
+  // The squared-speed thresholds of IsSuccess's speed test, from target_speed and
+  // speed_tolerance.
+  void SetSpeedWindow();
 
   sim::Params params_;
   KickMdpSettings settings_;
@@ -221,6 +227,9 @@ class KickMdp {
   double player_decay_sums_[8];
   double tan_inside_ = 0.0;   // tan(angle tolerance) (1 - 1e-9): |u.y| <= this u.x is inside
   double tan_outside_ = 0.0;  // tan(angle tolerance) (1 + 1e-9): |u.y| > this u.x is outside
+  // |u|^2 within [in_lo2_, in_hi2_] is certainly inside the speed window, below out_lo2_ or
+  // above out_hi2_ certainly outside (relative margins of 1e-9 on the speeds).
+  double in_lo2_ = 0.0, in_hi2_ = 0.0, out_lo2_ = 0.0, out_hi2_ = 0.0;
 };
 
 static_assert(rl::Mdp<KickMdp>);

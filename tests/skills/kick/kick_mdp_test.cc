@@ -147,6 +147,48 @@ TEST(KickMdpTest, SuccessAngleTestEqualsTheAtan2Test) {
   }
 }
 
+TEST(KickMdpTest, SuccessSpeedTestEqualsTheSquareRootTest) {
+  // Target speeds and tolerances: the default, a narrow and an empty window, a window reaching
+  // below 0, and a speed set after construction (set_target_speed recomputes the thresholds).
+  struct Case {
+    double target, tol, later_target;
+  };
+  for (const Case c : {Case{2.5, 0.1, -1.0}, Case{1.0, 1e-6, -1.0}, Case{2.0, 0.0, -1.0},
+                       Case{0.05, 0.1, -1.0}, Case{2.5, 0.1, 1.3}}) {
+    KickMdpSettings set;
+    set.target_speed = c.target;
+    set.speed_tolerance = c.tol;
+    KickMdp mdp(sim::Params{}, set);
+    if (c.later_target > 0.0) mdp.set_target_speed(c.later_target);
+    const double target = c.later_target > 0.0 ? c.later_target : c.target;
+    KickState s = Ahead(mdp);
+    s.player.pos = {-5.0, 0.0};  // far behind the ball: every forward path is clear
+    rl::Rng rng(23, static_cast<uint64_t>(target * 1000 + c.tol * 1e7));
+    int inside = 0, outside = 0;
+    for (int i = 0; i < 200000; ++i) {
+      // Speeds a few ulps around either edge of the window (and anywhere, a quarter of them).
+      double speed = i % 2 == 0 ? target - c.tol : target + c.tol;
+      if (i % 4 == 3) {
+        speed = rng.Uniform(0.0, 2.0 * (target + c.tol));
+      } else {
+        for (int k = static_cast<int>(rng.Uniform() * 8); k > 0; --k) {
+          speed = std::nextafter(speed, i % 8 < 4 ? 0.0 : 10.0);
+        }
+      }
+      const sim::Vec2 u = sim::Vec2::Polar(speed, rng.Uniform(-0.05, 0.05));
+      if (!(u.x > 0.0)) continue;
+      const bool reference = std::fabs(u.R() - target) <= c.tol;
+      ASSERT_EQ(mdp.IsSuccess(s, u), reference)
+          << "target " << target << " tol " << c.tol << " u " << u.x << "," << u.y;
+      (reference ? inside : outside)++;
+    }
+    EXPECT_GT(outside, 1000);
+    if (c.tol > 0.0) {
+      EXPECT_GT(inside, 1000);
+    }
+  }
+}
+
 TEST(KickMdpTest, TransitionsClassifyLostBallAndSuccess) {
   const KickMdp mdp = Mdp(2.5);
   const KickState s = Ahead(mdp);
