@@ -204,15 +204,19 @@ void MoveAll(const Params& p, const StepOptions& opt, WorldState* s, StepEvents*
   // Order: the server shuffles {ball, players} before the per-object updates; the objects do
   // not interact there, and our noise draws are i.i.d., so a fixed order gives the same
   // distribution (PHYSICS.md §3 B2) and saves a shuffle.
+  // The generator in a local, so that its state stays in registers across the objects' draws
+  // instead of going through memory at every draw.
+  Rng rng = s->rng;
   if (s->referee.holder >= 0) {
     ev->ball_vel_after_accel = s->ball.vel;
   } else {
     ev->post_collision =
-        MoveBall(p, opt, wind, wind_rand, &s->rng, &s->ball, &ev->ball_vel_after_accel);
+        MoveBall(p, opt, wind, wind_rand, &rng, &s->ball, &ev->ball_vel_after_accel);
   }
   for (int i = 0; i < s->num_players; ++i) {
-    MovePlayer(p, opt, wind, wind_rand, &s->rng, &s->players[i]);
+    MovePlayer(p, opt, wind, wind_rand, &rng, &s->players[i]);
   }
+  s->rng = rng;
   if (ResolveCollisions(p, s)) ev->ball_collided = true;
   if (s->referee.holder >= 0) {
     const Player& g = s->players[s->referee.holder];

@@ -264,7 +264,9 @@ struct Kinematics {
     pos += vel;
   } else {
     Vec2 target;
-    post = CollidePosts(p, m.radius, rng, &pos, &vel, &target);
+    Rng post_rng = *rng;  // a copy: the caller's generator never has its address taken
+    post = CollidePosts(p, m.radius, &post_rng, &pos, &vel, &target);
+    *rng = post_rng;
     pos = target;
   }
   k->pos = pos;
