@@ -20,6 +20,12 @@
 //                         an exact command the move can compute analytically (the kick's "quick
 //                         win": the exact final kick) with its expected cost; the lookahead
 //                         policy takes it when that cost is <= the lookahead's best q.
+//   std::optional<sim::Command> Shortcut(const State& s, const State* successors,
+//                                        double* cost) const;
+//                         the same, equal in every bit, from the model successors of all of
+//                         s's actions (successors[a] = Successor(s, a)), for a shortcut that is
+//                         the command of one of its actions: the lookahead policy has them
+//                         already and so saves the shortcut's own model step.
 #pragma once
 
 #include <concepts>
@@ -51,6 +57,15 @@ template <typename M>
 concept ShortcutMdp = MoveMdp<M> &&
     requires(const M& mdp, const typename M::State& s, double* cost) {
   { mdp.Shortcut(s, cost) } -> std::same_as<std::optional<sim::Command>>;
+};
+
+/// A ShortcutMdp that can price its shortcut from the model successors of its actions (see the
+/// file comment).
+template <typename M>
+concept SuccessorShortcutMdp = ShortcutMdp<M> &&
+    requires(const M& mdp, const typename M::State& s, const typename M::State* successors,
+             double* cost) {
+  { mdp.Shortcut(s, successors, cost) } -> std::same_as<std::optional<sim::Command>>;
 };
 
 }  // namespace stormer::skills

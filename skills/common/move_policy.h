@@ -56,7 +56,14 @@ class LookaheadPolicy : public MovePolicy<typename M::State> {
     if constexpr (ShortcutMdp<M>) {
       if (shortcut_) {
         double cost = 1.0;
-        const std::optional<sim::Command> win = mdp_->Shortcut(s, &cost);
+        std::optional<sim::Command> win;
+        if constexpr (SuccessorShortcutMdp<M>) {
+          // With model successors (no noisy samples) the lookahead holds every action's.
+          win = settings_.noisy_samples > 0 ? mdp_->Shortcut(s, &cost)
+                                            : mdp_->Shortcut(s, &lookahead_.successor(0), &cost);
+        } else {
+          win = mdp_->Shortcut(s, &cost);
+        }
         if (win && cost <= lookahead_.best_q()) return *win;
       }
     }

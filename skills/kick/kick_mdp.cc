@@ -387,12 +387,24 @@ std::vector<double> KickMdp::InputScales() const {
 }
 
 std::optional<sim::Command> KickMdp::Shortcut(const State& s, double* cost) const {
+  return Shortcut(s, nullptr, cost);
+}
+
+std::optional<sim::Command> KickMdp::Shortcut(const State& s, const State* successors,
+                                              double* cost) const {
   const auto exact = ExactFinalKick(s);
   if (!exact || exact->second > params_.maxpower) return std::nullopt;
+  // An executable exact kick is action 536's command itself (its power needs no cap), so that
+  // action's model successor is the quick win's.
   State next;
-  Apply(s, exact->first, false, 0, &next);
-  if (next.terminal != rl::Terminal::kSuccess) return std::nullopt;
-  if (cost) *cost = next.success_cost;
+  const State* after = &next;
+  if (successors != nullptr && settings_.exact_final_kick) {
+    after = &successors[kKickExactAction];
+  } else {
+    Apply(s, exact->first, false, 0, &next);
+  }
+  if (after->terminal != rl::Terminal::kSuccess) return std::nullopt;
+  if (cost) *cost = after->success_cost;
   return exact->first;
 }
 

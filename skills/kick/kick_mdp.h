@@ -173,6 +173,9 @@ class KickMdp {
   /// executable (power <= maxpower) and the model classifies its successor as S+; *cost* gets
   /// its expected cost 1 - P(S+ under kick noise).
   std::optional<sim::Command> Shortcut(const State& s, double* cost) const;
+  /// The same from the model successors of every action of s (skills::SuccessorShortcutMdp):
+  /// with exact_final_kick, the successor of action 536 is the quick win's.
+  std::optional<sim::Command> Shortcut(const State& s, const State* successors, double* cost) const;
 
   /// Relative ball distance (d - player_size - ball_size) / kickable_margin.
   double RelativeDistance(const State& s) const;
@@ -239,5 +242,6 @@ static_assert(rl::TerminalCostMdp<KickMdp>);
 static_assert(rl::ValueBoundMdp<KickMdp>);
 static_assert(rl::FailureRiskMdp<KickMdp>);
 static_assert(ShortcutMdp<KickMdp>);
+static_assert(SuccessorShortcutMdp<KickMdp>);
 
 }  // namespace stormer::skills

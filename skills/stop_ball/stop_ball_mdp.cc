@@ -216,6 +216,11 @@ std::vector<std::string> StopBallMdp::FeatureNames() const {
 std::vector<double> StopBallMdp::InputScales() const { return {1.0, 1.0, 0.5, 0.5, 2.0, 2.0}; }
 
 std::optional<sim::Command> StopBallMdp::Shortcut(const State& s, double* cost) const {
+  return Shortcut(s, nullptr, cost);
+}
+
+std::optional<sim::Command> StopBallMdp::Shortcut(const State& s, const State* successors,
+                                                  double* cost) const {
   std::optional<sim::Command> best;
   double best_cost = 2.0;
   State next;
@@ -223,9 +228,15 @@ std::optional<sim::Command> StopBallMdp::Shortcut(const State& s, double* cost) 
     const sim::Vec2 u = a == kStopBallStopAction ? sim::Vec2{0.0, 0.0} : SettleVelocity(s);
     const std::optional<sim::Command> kick = KickForDeparture(s, u);
     if (!kick) continue;
-    Transition(s, *kick, false, 0, &next);
-    if (next.terminal != rl::Terminal::kSuccess) continue;
-    const double c = settings_.price_noise ? next.success_cost : 0.0;
+    // The kick is action a's command, so that action's model successor is this one.
+    const State* after = &next;
+    if (successors != nullptr && settings_.exact_actions) {
+      after = &successors[a];
+    } else {
+      Transition(s, *kick, false, 0, &next);
+    }
+    if (after->terminal != rl::Terminal::kSuccess) continue;
+    const double c = settings_.price_noise ? after->success_cost : 0.0;
     if (c < best_cost) {
       best_cost = c;
       best = kick;

@@ -129,6 +129,9 @@ class StopBallMdp {
   /// The exact stop or settle kick whose model successor is S+ at the lower expected cost
   /// (skills::ShortcutMdp); nullopt if neither reaches S+ in the model.
   std::optional<sim::Command> Shortcut(const State& s, double* cost) const;
+  /// The same from the model successors of every action of s (skills::SuccessorShortcutMdp):
+  /// the stop and settle kicks are actions 536 and 537.
+  std::optional<sim::Command> Shortcut(const State& s, const State* successors, double* cost) const;
 
   double KickableRadius(const State& s) const;
   double SuccessRadius(const State& s) const { return KickableRadius(s) - settings_.safety_margin; }
@@ -156,5 +159,6 @@ static_assert(rl::BatchSuccessorMdp<StopBallMdp>);
 static_assert(rl::TerminalCostMdp<StopBallMdp>);
 static_assert(rl::FailureRiskMdp<StopBallMdp>);
 static_assert(ShortcutMdp<StopBallMdp>);
+static_assert(SuccessorShortcutMdp<StopBallMdp>);
 
 }  // namespace stormer::skills

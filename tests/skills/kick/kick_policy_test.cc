@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <vector>
+
 #include "skills/kick/kick_eval.h"
 
 namespace stormer::skills {
@@ -33,6 +35,39 @@ TEST(KickPolicyTest, QuickWinIsAModelSuccess) {
     ASSERT_LE(win->power, 100.0);
   }
   EXPECT_GT(wins, 50);
+}
+
+TEST(KickPolicyTest, QuickWinFromSuccessorsEqualsItsOwnModelStep) {
+  // The lookahead policy prices the quick win from the successors it already has; that must be
+  // the quick win, command and cost, bit for bit, in states with and without one.
+  for (const double speed : {1.0, 2.5}) {
+    const KickMdp mdp = Mdp(speed);
+    std::vector<KickState> successors(mdp.NumActions());
+    rl::Rng rng(5, static_cast<uint64_t>(speed * 10));
+    int wins = 0, states = 0;
+    for (uint64_t seed = 1; seed <= 150; ++seed) {
+      KickState s = mdp.Reset(seed);
+      for (int step = 0; step < 3 && s.terminal == rl::Terminal::kNone; ++step, ++states) {
+        mdp.Successors(s, 0, mdp.NumActions(), successors.data());
+        double own = -1.0, from = -2.0;
+        const std::optional<sim::Command> a = mdp.Shortcut(s, &own);
+        const std::optional<sim::Command> b = mdp.Shortcut(s, successors.data(), &from);
+        ASSERT_EQ(a.has_value(), b.has_value()) << "seed " << seed << " step " << step;
+        if (a) {
+          ++wins;
+          EXPECT_EQ(a->type, b->type);
+          EXPECT_EQ(a->power, b->power);
+          EXPECT_EQ(a->dir, b->dir);
+          EXPECT_EQ(own, from);
+        }
+        KickState next;
+        mdp.Step(s, static_cast<int>(rng.Uniform() * kKickNumKicks), &rng, &next);
+        s = next;
+      }
+    }
+    EXPECT_GT(wins, 20) << "speed " << speed;
+    EXPECT_GT(states - wins, 20) << "speed " << speed;
+  }
 }
 
 TEST(KickPolicyTest, BaselineBeatsDoingNothingAndPicksGridCommandsOtherwise) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "librl/mdp_check.h"
 #include "libsim/geometry.h"
@@ -196,6 +197,28 @@ TEST(StopBallMdpTest, NoisePricingMatchesMonteCarlo) {
     fails += out.terminal == rl::Terminal::kFailure ? 1 : 0;
   }
   EXPECT_NEAR(mdp.FailureRisk(next), static_cast<double>(fails) / n, 0.08);
+}
+
+TEST(StopBallMdpTest, ShortcutFromSuccessorsEqualsItsOwnModelSteps) {
+  const StopBallMdp mdp = Mdp();
+  std::vector<StopBallState> successors(mdp.NumActions());
+  int wins = 0;
+  for (uint64_t seed = 1; seed <= 300; ++seed) {
+    const StopBallState s = mdp.Reset(seed);
+    mdp.Successors(s, 0, mdp.NumActions(), successors.data());
+    double own = -1.0, from = -2.0;
+    const std::optional<sim::Command> a = mdp.Shortcut(s, &own);
+    const std::optional<sim::Command> b = mdp.Shortcut(s, successors.data(), &from);
+    ASSERT_EQ(a.has_value(), b.has_value()) << "seed " << seed;
+    if (!a) continue;
+    ++wins;
+    EXPECT_EQ(a->type, b->type);
+    EXPECT_EQ(a->power, b->power);
+    EXPECT_EQ(a->dir, b->dir);
+    EXPECT_EQ(own, from);
+  }
+  EXPECT_GT(wins, 20);
+  EXPECT_LT(wins, 300);
 }
 
 TEST(StopBallMdpTest, ShortcutIsAModelSuccess) {
