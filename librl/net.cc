@@ -169,9 +169,8 @@ __attribute__((target_clones("avx512f", "avx2", "default")))
 void TileLayer(const double* __restrict w, const double* __restrict b, int n_in, int n_out,
                Activation act, const double* __restrict a, double* __restrict z) {
   constexpr int T = kForwardTile;
-  // Unit by unit, the tile's sums in one vector register: b + a_0 w_0 + a_1 w_1 + ... in input
-  // order, the order of ColumnLayer.
-  // A GCC vector of the tile's columns (lowered to the clone's widest registers).
+  // Unit by unit, the tile's sums in a GCC vector of its columns (lowered to the clone's widest
+  // registers): b + a_0 w_0 + a_1 w_1 + ... in input order, the order of ColumnLayer.
   using Lanes = double __attribute__((vector_size(T * sizeof(double))));
   for (int i = 0; i < n_out; ++i) {
     Lanes acc;
