@@ -237,9 +237,10 @@ struct Kinematics {
     vel += (a2 > m.accel_max * m.accel_max) ? accel * (m.accel_max / std::sqrt(a2)) : accel;
     // |v| > speed_max by the square root only near the limit: |v|^2 below the limit's square
     // with a relative margin of 1e-9 is certainly no faster (and |v| is then taken only if the
-    // noise needs it); the same decision and the same |v| as the test by |v| alone.
+    // noise needs it); the same decision and the same |v| as the test by |v| alone. Strictly
+    // below: where |v|^2 overflows to infinity the length decides.
     const double limit = m.speed_max * (1.0 - 1e-9);
-    if (!(m.speed_max > 0.0 && vel.R2() <= limit * limit)) {
+    if (!(m.speed_max > 0.0 && vel.R2() < limit * limit)) {
       speed = vel.R();
       if (speed > m.speed_max) {
         vel *= m.speed_max / speed;

@@ -355,6 +355,42 @@ TEST(StepTest, AcceleratedSpeedIsClampedButCoastingIsNot) {
   ExpectVec(s.ball.vel, 3.5 * 0.94, 0);
 }
 
+TEST(StepTest, SpeedClampDecidesAsTheLengthDoesAtTheLimitAndWhereTheSquareOverflows) {
+  // The clamp skips the square root well below speed_max (squared lengths with a margin); its
+  // decision and result must be those of the length itself: a few ulps around the limit, and
+  // where |v|^2 overflows to infinity (|v| = inf > speed_max scales the velocity to 0).
+  for (const double smax : {3.0, 1e200}) {
+    Params p = Quiet();
+    p.ball_speed_max = smax;
+    Rng rng(7, static_cast<uint64_t>(smax > 10.0));
+    int clamped = 0, free = 0;
+    for (int i = 0; i < 20000; ++i) {
+      double speed = smax;
+      for (int k = static_cast<int>(rng.Uniform01() * 16); k > 0; --k) {
+        speed = std::nextafter(speed, i % 2 == 0 ? 0.0 : 1e300);
+      }
+      if (i % 10 == 9) speed = 1e160 + (smax > 10.0 ? 1e199 : 0.0);  // |v|^2 overflows
+      // Far from the posts: any direction near the limit; straight along y when huge.
+      const Vec2 vel = speed > 10.0 ? Vec2{0.0, speed} : Vec2::Polar(speed, rng.Uniform(-kPi, kPi));
+      WorldState s = OnePlayer(p, {0, 0}, 0, {20, 0}, vel);
+      s.ball.accel = {0.0, 1e-300};  // something accelerated it: the clamp applies
+      Vec2 want = s.ball.vel + s.ball.accel;
+      const double len = want.R();
+      if (len > smax) want *= smax / len;
+      (len > smax ? clamped : free)++;
+      want *= p.ball_decay;
+      StepOne(p, &s, Command::None());
+      ASSERT_EQ(s.ball.vel.x, want.x) << "speed_max " << smax << " speed " << speed;
+      ASSERT_EQ(s.ball.vel.y, want.y) << "speed_max " << smax << " speed " << speed;
+    }
+    EXPECT_GT(clamped, 1000);
+    // Near 1e200 every |v|^2 overflows: there every speed is clamped.
+    if (smax < 10.0) {
+      EXPECT_GT(free, 1000);
+    }
+  }
+}
+
 TEST(StepTest, PostBounceIsElastic) {
   const Params p = Quiet();
   WorldState s = OnePlayer(p, {0, 30}, 0, {50.0, 7.07}, {1.5, 0});
