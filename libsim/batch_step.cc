@@ -351,66 +351,18 @@ void ApplyDash(const Params& p, const StepOptions& opt, WorldBatch::Impl& b, con
   pl.body = c.body[j];
   const double body = c.body[j];
   const bool left = b.left[j] != 0;
-  auto cost = [](const Leg& leg) {
-    if (!leg.active) return 0.0;
-    return leg.power >= 0.0 ? leg.power * 0.5 : -leg.power;
-  };
   const double slowness = (c.py[j] < 0.0) ? SlownessOnTop(p, left) : 1.0;
-  const Vec2 body_u = pl.BodyUnit();
-  const double stamina = c.stamina[j];
-  const double extra = b.extra_stamina[j];
-  const double effort = c.effort[j];
-  const double dash_rate = b.dash_rate[j];
+  const DashSubject subject{
+      body,           pl.BodyUnit(), c.stamina[j], b.extra_stamina[j], c.effort[j],
+      b.dash_rate[j], b.size[j],     slowness,     PlayerRand(p, left)};
   Vec2 accel{x.ax[j], x.ay[j]};
-
-  if (d.left.active && d.right.active && d.left.power == d.right.power &&
-      d.left.dir == d.right.dir && d.left.power >= 0.0) {
-    const double power = d.left.power;
-    if (power < 1e-5) return;
-    if (power <= stamina + extra) {
-      const double mag = std::fabs(effort * power * DirRate(p, d.left.dir) * dash_rate) / slowness;
-      accel += LegDirection(body_u, body, d.left.dir) * mag;
-      x.ax[j] = accel.x;
-      x.ay[j] = accel.y;
-      x.stamina[j] = std::max(0.0, stamina - power);
-      return;
-    }
-  }
-
-  const double c_l = cost(d.left);
-  const double c_r = cost(d.right);
-  double total = c_l + c_r;
-  if (total < 1e-5) return;
-  total = std::min(total, stamina + extra);
-  const double c_l2 = total * c_l / (c_l + c_r);
-  const double c_r2 = (c_r > 0.0) ? total * c_r / (c_l2 + c_r) : 0.0;
-
-  auto leg_accel = [&](const Leg& leg, double cst, Vec2 dir_u) -> Vec2 {
-    if (!leg.active) return {};
-    double power = leg.power >= 0.0 ? 2.0 * cst : -cst;
-    power = Clamp(power, p.min_dash_power, p.max_dash_power);
-    const double mag = std::fabs(effort * power * DirRate(p, leg.dir) * dash_rate) / slowness;
-    return power < 0.0 ? dir_u * -mag : dir_u * mag;
-  };
-  const Vec2 u_l = d.left.active ? LegDirection(body_u, body, d.left.dir) : Vec2{};
-  const Vec2 u_r = !d.right.active ? Vec2{}
-                   : (d.left.active && d.right.dir == d.left.dir)
-                       ? u_l
-                       : LegDirection(body_u, body, d.right.dir);
-  const Vec2 a_l = leg_accel(d.left, c_l2, u_l);
-  const Vec2 a_r = leg_accel(d.right, c_r2, u_r);
-  accel += (a_l + a_r) * 0.5;
+  double stamina = x.stamina[j];  // kept where no dash takes effect
+  double body_pending = x.body_pending[j];
+  DashEffect(p, opt, rng, subject, d, &accel, &stamina, &body_pending);
   x.ax[j] = accel.x;
   x.ay[j] = accel.y;
-
-  if (d.left.active) {
-    const double omega = (a_l - a_r).Dot(body_u) / (2.0 * b.size[j]);
-    if (omega != 0.0) {
-      const double r = opt.noise ? PlayerRand(p, left) : 0.0;
-      x.body_pending[j] = NormalizeAngle(body + (1.0 + rng->Uniform(-r, r)) * omega);
-    }
-  }
-  x.stamina[j] = std::max(0.0, stamina - total);
+  x.stamina[j] = stamina;
+  x.body_pending[j] = body_pending;
 }
 
 // Step's phase A (intake in player order) and the dashes at step start, for a world on the fast

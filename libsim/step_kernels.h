@@ -122,18 +122,23 @@ inline Vec2 LegDirection(Vec2 body_u, double body, double dir_deg) {
   return dir_deg == 0.0 ? body_u : Vec2::Polar(1.0, body + Deg2Rad(dir_deg));
 }
 
-inline void ApplyDash(const Params& p, const StepOptions& opt, Rng* rng, Player* player,
-                      const PendingDash& d) {
-  Player& pl = *player;
+// What a dash reads of its player, for DashEffect (a Player's or a batch slot's).
+struct DashSubject {
+  double body;  // committed body angle, rad
+  Vec2 body_u;  // (cos body, sin body)
+  double stamina, extra_stamina, effort, dash_power_rate, player_size;
+  double slowness;     // 1, or the slowness on top of the pitch
+  double player_rand;  // the player's player_rand (PlayerRand)
+};
+
+// The dash effect (PHYSICS.md §6): adds the push to *accel, sets *stamina, and sets
+// *body_pending when the legs rotate the body. Shared by Step (ApplyDash) and StepBatch.
+inline void DashEffect(const Params& p, const StepOptions& opt, Rng* rng, const DashSubject& pl,
+                       const PendingDash& d, Vec2* accel, double* stamina, double* body_pending) {
   auto cost = [](const PendingLeg& leg) {
     if (!leg.active) return 0.0;
     return leg.power >= 0.0 ? leg.power * 0.5 : -leg.power;
   };
-  const double slowness = (pl.pos.y < 0.0)
-                              ? (pl.side == Side::kLeft ? p.slowness_on_top_for_left_team
-                                                        : p.slowness_on_top_for_right_team)
-                              : 1.0;
-  const Vec2 body_u = pl.BodyUnit();
 
   // Fast path, the common plain forward-power dash with enough stamina: both legs cost P/2
   // and push the same, so the push is one leg's and there is no rotation.
@@ -141,12 +146,11 @@ inline void ApplyDash(const Params& p, const StepOptions& opt, Rng* rng, Player*
       d.left.dir == d.right.dir && d.left.power >= 0.0) {
     const double power = d.left.power;
     if (power < 1e-5) return;
-    if (power <= pl.stamina + pl.type.extra_stamina) {
+    if (power <= pl.stamina + pl.extra_stamina) {
       const double mag =
-          std::fabs(pl.effort * power * DirRate(p, d.left.dir) * pl.type.dash_power_rate) /
-          slowness;
-      pl.accel += LegDirection(body_u, pl.body, d.left.dir) * mag;
-      pl.stamina = std::max(0.0, pl.stamina - power);
+          std::fabs(pl.effort * power * DirRate(p, d.left.dir) * pl.dash_power_rate) / pl.slowness;
+      *accel += LegDirection(pl.body_u, pl.body, d.left.dir) * mag;
+      *stamina = std::max(0.0, pl.stamina - power);
       return;
     }
   }
@@ -155,7 +159,7 @@ inline void ApplyDash(const Params& p, const StepOptions& opt, Rng* rng, Player*
   const double c_r = cost(d.right);
   double total = c_l + c_r;
   if (total < 1e-5) return;
-  total = std::min(total, pl.stamina + pl.type.extra_stamina);
+  total = std::min(total, pl.stamina + pl.extra_stamina);
   // The server's sequential split: the right share uses the already-rescaled left share.
   const double c_l2 = total * c_l / (c_l + c_r);
   const double c_r2 = (c_r > 0.0) ? total * c_r / (c_l2 + c_r) : 0.0;
@@ -165,28 +169,42 @@ inline void ApplyDash(const Params& p, const StepOptions& opt, Rng* rng, Player*
     double power = leg.power >= 0.0 ? 2.0 * c : -c;
     power = Clamp(power, p.min_dash_power, p.max_dash_power);
     const double mag =
-        std::fabs(pl.effort * power * DirRate(p, leg.dir) * pl.type.dash_power_rate) / slowness;
+        std::fabs(pl.effort * power * DirRate(p, leg.dir) * pl.dash_power_rate) / pl.slowness;
     return power < 0.0 ? dir_u * -mag : dir_u * mag;
   };
-  const Vec2 u_l = d.left.active ? LegDirection(body_u, pl.body, d.left.dir) : Vec2{};
+  const Vec2 u_l = d.left.active ? LegDirection(pl.body_u, pl.body, d.left.dir) : Vec2{};
   const Vec2 u_r = !d.right.active ? Vec2{}
                    : (d.left.active && d.right.dir == d.left.dir)
                        ? u_l
-                       : LegDirection(body_u, pl.body, d.right.dir);
+                       : LegDirection(pl.body_u, pl.body, d.right.dir);
   const Vec2 a_l = leg_accel(d.left, c_l2, u_l);
   const Vec2 a_r = leg_accel(d.right, c_r2, u_r);
-  pl.accel += (a_l + a_r) * 0.5;
+  *accel += (a_l + a_r) * 0.5;
 
   // Bipedal rotation; the server tests the left leg twice, so only a dash with an active left
   // leg rotates (a plain dash rotates only when the stamina split above was uneven).
   if (d.left.active) {
-    const double omega = (a_l - a_r).Dot(body_u) / (2.0 * pl.type.player_size);
+    const double omega = (a_l - a_r).Dot(pl.body_u) / (2.0 * pl.player_size);
     if (omega != 0.0) {
-      const double r = opt.noise ? PlayerRand(p, pl) : 0.0;
-      pl.body_pending = NormalizeAngle(pl.body + (1.0 + rng->Uniform(-r, r)) * omega);
+      const double r = opt.noise ? pl.player_rand : 0.0;
+      *body_pending = NormalizeAngle(pl.body + (1.0 + rng->Uniform(-r, r)) * omega);
     }
   }
-  pl.stamina = std::max(0.0, pl.stamina - total);
+  *stamina = std::max(0.0, pl.stamina - total);
+}
+
+inline void ApplyDash(const Params& p, const StepOptions& opt, Rng* rng, Player* player,
+                      const PendingDash& d) {
+  Player& pl = *player;
+  const double slowness = (pl.pos.y < 0.0)
+                              ? (pl.side == Side::kLeft ? p.slowness_on_top_for_left_team
+                                                        : p.slowness_on_top_for_right_team)
+                              : 1.0;
+  const DashSubject subject{
+      pl.body,          pl.BodyUnit(),           pl.stamina,          pl.type.extra_stamina,
+      pl.effort,        pl.type.dash_power_rate, pl.type.player_size, slowness,
+      PlayerRand(p, pl)};
+  DashEffect(p, opt, rng, subject, d, &pl.accel, &pl.stamina, &pl.body_pending);
 }
 
 // ---- Phase B2: object motion (PHYSICS.md §4) ----------------------------------------------
