@@ -1,22 +1,13 @@
 // Kick policies; see kick_policy.h.
 #include "skills/kick/kick_policy.h"
 
+#include <bit>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 #include "libsim/geometry.h"
 
 namespace stormer::skills {
-namespace {
-
-uint64_t Bits(double v) {
-  uint64_t b;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
-}
-
-}  // namespace
 
 sim::Command BaselineKickPolicy::Act(const KickState& s) {
   // The one-kick solution: the exact final kick now, with its success probability under the
@@ -75,8 +66,10 @@ LearnedKickPolicy::LearnedKickPolicy(const KickMdp* mdp, std::vector<rl::Net> ne
 sim::Command LearnedKickPolicy::Act(const KickState& s) {
   // Noisy samples are seeded from the state, so the policy stays a function of the state.
   if (noisy_samples_ > 0) {
-    set_sample_seed(rl::DeriveSeed(static_cast<uint64_t>(s.t), Bits(s.ball.pos.x),
-                                   Bits(s.ball.pos.y), Bits(s.ball.vel.x) ^ Bits(s.ball.vel.y)));
+    set_sample_seed(rl::DeriveSeed(
+        static_cast<uint64_t>(s.t), std::bit_cast<uint64_t>(s.ball.pos.x),
+        std::bit_cast<uint64_t>(s.ball.pos.y),
+        std::bit_cast<uint64_t>(s.ball.vel.x) ^ std::bit_cast<uint64_t>(s.ball.vel.y)));
   }
   return LookaheadPolicy<KickMdp>::Act(s);
 }
