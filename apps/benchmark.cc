@@ -25,7 +25,6 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -37,16 +36,6 @@
 #include "tactics/attack_bench.h"
 
 namespace {
-
-std::vector<std::string> SplitList(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    if (!item.empty()) items.push_back(item);
-  }
-  return items;
-}
 
 // The skills named by `name` ("all" = every skill).
 std::vector<const stormer::skills::SkillDef*> Skills(const std::string& name) {
@@ -163,8 +152,8 @@ int main(int argc, char** argv) {
     const std::vector<const skills::SkillDef*> bench_skills = Skills(skill);
     const std::vector<const skills::SkillDef*> train_skills = Skills(train);
     const std::vector<const skills::SkillDef*> decide_skills = Skills(decide);
-    bench.variants = SplitList(variants);
-    bench.presets = SplitList(presets);
+    bench.variants = apps::ListFlag(variants, "--variants", /*allow_empty=*/true);
+    bench.presets = apps::ListFlag(presets, "--presets", /*allow_empty=*/false);
     train_bench.variants = bench.variants;
     train_bench.preset = preset;
     train_bench.threads = settings.threads;
@@ -174,7 +163,7 @@ int main(int argc, char** argv) {
     }
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     if (tactics_rows) {
-      attack.tasks = SplitList(tasks);
+      attack.tasks = apps::ListFlag(tasks, "--tasks", /*allow_empty=*/false);
       attack.preset = preset;
       attack.nets_dir = bench.nets_dir;
       attack.test_set = bench.test_set;

@@ -1,7 +1,9 @@
 // What every command-line tool shares: parse the flags or exit with a one-line error (exit 2),
 // settings-table flags (rl::SettingsTable entries become CLI11 options whose values reach the
-// settings through the table's own parser), a Ctrl-C stop flag, and a guarded run that turns
-// bad input into a one-line error with exit 2 and anything else into exit 1.
+// settings through the table's own parser), list flags, a Ctrl-C stop flag, and a guarded run
+// that turns bad input into a one-line error with exit 2 and anything else into exit 1, and
+// makes sure that a fatal signal (Ctrl-C where the tool does not stop gracefully, kill, a closed
+// terminal) leaves no temporary or lock file behind (libio/removal.h).
 #pragma once
 
 #include <signal.h>
@@ -18,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "libio/files.h"
+#include "libio/removal.h"
 #include "librl/settings_table.h"
 
 namespace stormer::apps {
@@ -109,13 +113,17 @@ inline std::atomic<bool>& StopFlag() {
   return flag;
 }
 
-/// Installs the SIGINT handler: the first Ctrl-C sets StopFlag() and prints `message`.
+/// Installs the SIGINT handler: the first Ctrl-C sets StopFlag() and prints `message`; a second
+/// one removes the temporary and lock files being written and exits at once with 130.
 inline void InstallStopOnSigint(const char* message) {
   static const char* text = nullptr;
   text = message;
   struct sigaction action = {};
   action.sa_handler = [](int) {
-    if (StopFlag().exchange(true)) _exit(130);
+    if (StopFlag().exchange(true)) {
+      io::RemoveRegisteredFiles();
+      _exit(130);
+    }
     if (text != nullptr) {
       const ssize_t ignored = write(STDERR_FILENO, text, std::char_traits<char>::length(text));
       (void)ignored;
@@ -125,10 +133,40 @@ inline void InstallStopOnSigint(const char* message) {
   sigaction(SIGINT, &action, nullptr);
 }
 
+/// Splits a comma-separated list flag ("2v1,2v2"); refuses an empty item, an item given twice
+/// (its rows would be printed twice) and, unless *allow_empty*, an empty list, naming *flag*.
+inline std::vector<std::string> ListFlag(const std::string& text, const std::string& flag,
+                                         bool allow_empty) {
+  std::vector<std::string> items;
+  if (text.empty()) {
+    if (allow_empty) return items;
+    throw std::invalid_argument(flag + ": empty list");
+  }
+  size_t start = 0;
+  for (;;) {
+    const size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? comma : comma - start);
+    if (item.empty()) throw std::invalid_argument(flag + " " + io::Clip(text) + ": an empty item");
+    for (const std::string& seen : items) {
+      if (seen == item) {
+        throw std::invalid_argument(flag + " " + io::Clip(text) + ": " + io::Clip(item) +
+                                    " is given twice");
+      }
+    }
+    items.push_back(item);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return items;
+}
+
 /// Runs `body`, turning exceptions into one-line errors: bad input (std::runtime_error: a conf,
 /// net or checkpoint file, settings; std::invalid_argument: a flag value) exits 2, an allocation
-/// failure or anything else exits 1. Returns body's exit code otherwise.
+/// failure or anything else exits 1. Returns body's exit code otherwise. Before the body, the
+/// fatal signals (SIGINT included; a trainer replaces it by InstallStopOnSigint) are set to
+/// remove the temporary and lock files being written.
 inline int GuardedRun(const char* program, const std::function<int()>& body) {
+  io::InstallRemovalOnFatalSignals(/*also_sigint=*/true);
   try {
     return body();
   } catch (const std::runtime_error& e) {

@@ -1,11 +1,15 @@
 // demo: simulates a short noisy 2v2 episode (every player chases the ball, referee on) and
-// writes it as an .rcg game log for rcssmonitor or soccerwindow2.
-// Exit codes: 0 done, 2 bad input (flags, preset or conf, an unwritable path), 1 other.
+// writes it as an .rcg game log for rcssmonitor or soccerwindow2. The output is claimed before
+// the episode (a regular file or nothing, in an existing folder, not written by another run) and
+// written atomically; Ctrl-C leaves the old file and no temporary one.
+// Exit codes: 0 done, 2 bad input (flags, preset or conf, an unwritable path), 1 other; ended
+// by SIGINT on Ctrl-C.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 
 #include "apps/cli.h"
+#include "libio/output_claim.h"
 #include "libsim/params.h"
 #include "libsim/rcg_writer.h"
 #include "libsim/scenario.h"
@@ -26,6 +30,8 @@ int main(int argc, char** argv) {
   if (const int code = stormer::apps::ParseOrExit(app, argc, argv, "demo"); code >= 0) return code;
   return stormer::apps::GuardedRun("demo", [&]() {
     const stormer::sim::Params params = stormer::sim::LoadPreset(preset);
+    const stormer::io::OutputClaim claim = stormer::io::OutputClaim::Claim(
+        {{"--out", out}}, {{"--preset", stormer::sim::PresetPath(preset)}});
     std::printf("demo: preset %s, seed %llu, %d cycles -> %s\n", preset.c_str(),
                 static_cast<unsigned long long>(settings.seed), settings.cycles, out.c_str());
     stormer::sim::RcgWriter writer(out, params);

@@ -53,7 +53,7 @@ inline int TrainAttackMain(int argc, char** argv, const char* program, const std
           "checkpoint: %s\nresume with:\n  %s\n",
           static_cast<long long>(r.episodes_done), static_cast<long long>(s.episodes),
           s.out.c_str(), s.curve_csv.c_str(), s.curve_svg.c_str(), s.checkpoint.c_str(),
-          rl::SettingsCommandLine(program, table, s, "--resume").c_str());
+          rl::SettingsCommandLine(program, table, s, "--resume", {"task"}).c_str());
       return 130;
     }
     if (!quiet) {

@@ -1,15 +1,9 @@
 // Implementation of librl's binary encoding, containers and atomic writes (see binary_io.h).
 #include "librl/binary_io.h"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <unistd.h>
-
 #include <cerrno>
+#include <cmath>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 
 namespace stormer::rl {
 namespace {
@@ -38,17 +32,7 @@ std::string Printable(std::string_view magic) {
   return s;
 }
 
-std::string DirectoryOf(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  if (slash == std::string::npos) return ".";
-  if (slash == 0) return "/";
-  return path.substr(0, slash);
-}
-
 }  // namespace
-
-FileError::FileError(const std::string& file, const std::string& what)
-    : std::runtime_error(file + ": " + what), file_(file) {}
 
 uint64_t Fnv1a64(std::string_view bytes, uint64_t seed_hash) {
   uint64_t h = seed_hash;
@@ -109,6 +93,11 @@ double ByteReader::F64() {
   const uint64_t bits = U64();
   double v = 0;
   std::memcpy(&v, &bits, sizeof v);
+  return v;
+}
+double ByteReader::FiniteF64(const char* what) {
+  const double v = F64();
+  if (!std::isfinite(v)) Fail(std::string(what) + " is not finite");
   return v;
 }
 std::string ByteReader::String() {
@@ -188,81 +177,12 @@ std::string_view UnwrapContainer(std::string_view bytes, std::string_view magic,
   return bytes.substr(kContainerHeaderBytes, payload_size);
 }
 
-std::string ReadFileBytes(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw FileError(path, "is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, std::string("cannot open for reading: ") + std::strerror(errno));
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw FileError(path, "read error");
-  return bytes;
+std::string ReadFileBytes(const std::string& path, size_t max_bytes) {
+  return io::ReadFile(path, max_bytes);
 }
-
-namespace {
-
-// Removes temporary files "<path>.tmp.<pid>" that writers killed mid-write left behind (their
-// process no longer exists); best effort, errors ignored.
-void RemoveStaleTemporaries(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::path target(path);
-  const std::string prefix = target.filename().string() + ".tmp.";
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::string pid_text = name.substr(prefix.size());
-    if (pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
-    const long pid = std::strtol(pid_text.c_str(), nullptr, 10);
-    if (pid <= 0 || pid == static_cast<long>(::getpid())) continue;
-    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
-      std::error_code remove_ec;
-      fs::remove(it->path(), remove_ec);
-    }
-  }
-}
-
-}  // namespace
 
 void WriteFileAtomic(const std::string& path, std::string_view bytes) {
-  RemoveStaleTemporaries(path);
-  const std::string tmp = path + ".tmp." + std::to_string(static_cast<long>(::getpid()));
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) {
-    throw FileError(path, "cannot create temporary file " + tmp + ": " + std::strerror(errno));
-  }
-  auto fail = [&](const std::string& what) {
-    const int err = errno;
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    throw FileError(path, what + ": " + std::strerror(err));
-  };
-  size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail("write to " + tmp + " failed");
-    }
-    done += static_cast<size_t>(n);
-  }
-  if (::fsync(fd) != 0) fail("fsync of " + tmp + " failed");
-  if (::close(fd) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    throw FileError(path, "close of " + tmp + " failed: " + std::strerror(err));
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    throw FileError(path, "rename from " + tmp + " failed: " + std::strerror(err));
-  }
-  // Make the rename itself durable; failure here does not undo the (already visible) file.
-  const int dir = ::open(DirectoryOf(path).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir >= 0) {
-    ::fsync(dir);
-    ::close(dir);
-  }
+  io::WriteFileAtomic(path, bytes);
 }
 
 }  // namespace stormer::rl

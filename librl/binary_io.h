@@ -7,8 +7,10 @@
 // then is the payload handed to the format-specific decoder (which bounds-checks every read). So a
 // truncated, foreign, wrong-version or corrupted file is refused before anything is built.
 // FNV-1a: Fowler, Noll & Vo (IETF draft-eastlake-fnv); any single changed byte changes the hash.
-// Atomic writes: write `path.tmp.<pid>`, fsync, rename over `path` (POSIX rename is atomic), then
-// fsync the directory, so a reader sees either the old or the new complete file.
+// Files are read and written through libio: reading refuses anything but a regular file and
+// caps the size; writing is atomic (temporary file, fsync, rename over `path`, fsync of the
+// folder: a reader sees either the old or the new complete file) and never replaces anything but
+// a regular file (libio/atomic_file.h).
 #pragma once
 
 #include <cstdint>
@@ -17,19 +19,14 @@
 #include <string_view>
 #include <utility>
 
+#include "libio/atomic_file.h"
+#include "libio/files.h"
+
 namespace stormer::rl {
 
-// Error reading or writing a librl file (net file, checkpoint). The message always starts with
-// the file name (or the caller's label for in-memory data) followed by what is wrong.
-class FileError : public std::runtime_error {
- public:
-  FileError(const std::string& file, const std::string& what);
-  // The file (or label) the error is about.
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-};
+// Error reading or writing a librl file (net file, checkpoint): libio's, whose message always
+// starts with the file name (or the caller's label for in-memory data) followed by what is wrong.
+using FileError = io::FileError;
 
 // FNV-1a 64-bit hash of bytes, continuing from *seed_hash* (the FNV offset basis by default).
 uint64_t Fnv1a64(std::string_view bytes, uint64_t seed_hash = 0xCBF29CE484222325ULL);
@@ -64,6 +61,9 @@ class ByteReader {
   uint64_t U64();
   int64_t I64();
   double F64();
+  // An F64 that must be finite: throws FileError naming *what* for a NaN or an infinity (every
+  // number read back from a checkpoint, unless NaN is a documented marker).
+  double FiniteF64(const char* what);
   std::string String();
   // A count of items of *item_bytes* bytes each that must still fit into the remaining data
   // (checked before the caller allocates anything); *max* bounds it further.
@@ -95,11 +95,17 @@ std::string WrapContainer(std::string_view magic, uint32_t version, std::string_
 std::string_view UnwrapContainer(std::string_view bytes, std::string_view magic, uint32_t version,
                                  std::string_view kind, const std::string& label);
 
-// Reads a whole file; throws FileError if it cannot be opened or read.
-std::string ReadFileBytes(const std::string& path);
+// The size caps of the files librl reads: net files (the shipped ones are under 300 KiB) and
+// checkpoints (an NFQ checkpoint holds every transition seen, about 10 KiB per training episode).
+inline constexpr size_t kMaxNetFileBytes = 256 * io::kMiB;
+inline constexpr size_t kMaxCheckpointBytes = size_t{8} << 30;
 
-// Writes *bytes* to *path* atomically (temporary `path.tmp.<pid>`, fsync, rename, fsync of the
-// directory). On failure the temporary file is removed, *path* is untouched and FileError thrown.
+// Reads a whole regular file of at most *max_bytes*; throws FileError if it cannot be opened or
+// read, is not a regular file or is larger.
+std::string ReadFileBytes(const std::string& path, size_t max_bytes = kMaxNetFileBytes);
+
+// Writes *bytes* to *path* atomically (libio/atomic_file.h). On failure the temporary file is
+// removed, *path* is untouched and FileError thrown.
 void WriteFileAtomic(const std::string& path, std::string_view bytes);
 
 }  // namespace stormer::rl

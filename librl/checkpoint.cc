@@ -53,7 +53,7 @@ void SaveCheckpoint(const std::string& path, const TrainerCheckpoint& checkpoint
 }
 
 TrainerCheckpoint LoadCheckpoint(const std::string& path) {
-  return DecodeCheckpoint(ReadFileBytes(path), path);
+  return DecodeCheckpoint(ReadFileBytes(path, kMaxCheckpointBytes), path);
 }
 
 void RefuseExistingCheckpoint(const std::string& path) {

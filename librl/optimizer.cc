@@ -22,7 +22,7 @@ void LoadVector(ByteReader* in, Eigen::VectorXd* v, const char* what) {
     in->Fail(std::string(what) + ": stored for " + std::to_string(n) + " weights, expected " +
              std::to_string(v->size()));
   }
-  for (uint32_t i = 0; i < n; ++i) (*v)[i] = in->F64();
+  for (uint32_t i = 0; i < n; ++i) (*v)[i] = in->FiniteF64(what);
 }
 
 void ExpectSetting(ByteReader* in, double expected, const char* what) {

@@ -9,6 +9,7 @@
 // checkpoint or a net file stores them exactly (doubles in shortest round-trip form).
 #pragma once
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -224,13 +225,17 @@ inline std::string ShellQuote(const std::string& s) {
 }
 
 // "PROGRAM --flag value ..." for every entry with kSettingCommand and a flag (its first name;
-// switches only when set, empty values left out), then *tail* (e.g. "--resume").
+// switches only when set, empty values left out), then *tail* (e.g. "--resume"). Keys in *skip*
+// are left out: the settings a program fixes itself and does not take as flags (train-2v1's
+// task), so that the printed command runs.
 template <typename S>
 std::string SettingsCommandLine(const std::string& program, const SettingsTable<S>& table,
-                                const S& s, const std::string& tail = "") {
+                                const S& s, const std::string& tail = "",
+                                const std::vector<std::string>& skip = {}) {
   std::string out = program;
   for (const Setting<S>& e : table) {
     if (!(e.roles & kSettingCommand) || e.flag.empty()) continue;
+    if (std::find(skip.begin(), skip.end(), e.key) != skip.end()) continue;
     const std::string flag = e.flag.substr(0, e.flag.find(','));  // the first of its names
     const std::string value = e.get(s);
     if (e.is_switch) {

@@ -515,11 +515,13 @@ std::vector<SmdpTransition> ReadTransitions(ByteReader* in) {
       in->Fail("kContinue without a next observation");
     }
     t.obs.resize(obs_size);
-    for (uint32_t i = 0; i < obs_size; ++i) t.obs[i] = in->F64();
+    for (uint32_t i = 0; i < obs_size; ++i) t.obs[i] = in->FiniteF64("an observation value");
     if (has_next != 0) {
       if (in->remaining() < 8ull * obs_size) in->Fail("data ends inside a next observation");
       t.next_obs.resize(obs_size);
-      for (uint32_t i = 0; i < obs_size; ++i) t.next_obs[i] = in->F64();
+      for (uint32_t i = 0; i < obs_size; ++i) {
+        t.next_obs[i] = in->FiniteF64("a next-observation value");
+      }
     }
   }
   return transitions;

@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "libio/output_claim.h"
 #include "librl/binary_io.h"
 #include "librl/checkpoint.h"
 #include "librl/eval.h"
@@ -93,7 +94,23 @@ struct TrainingRunSpec {
   // first cycle's time, so that the curve's seconds are the whole cost of learning.
   double setup_seconds = 0.0;
   CurvePlot plot;  // SVG title, axis label, reference lines.
+  // Files the run reads (a conf file, ...), refused as outputs; those that do not exist are
+  // ignored.
+  std::vector<io::RunFile> inputs;
+  // The caller's claim on the run's files (ClaimTrainingFiles), taken before its own set-up
+  // work; when null, RunTraining takes it itself.
+  const io::OutputClaim* claim = nullptr;
 };
+
+// Claims the run's net file, checkpoint and curves (as --out, --checkpoint, --curve-csv and
+// --curve-svg) against spec.inputs; see the file comment. Throws FileError.
+inline io::OutputClaim ClaimTrainingFiles(const TrainingRunSpec& spec) {
+  return io::OutputClaim::Claim({{"--out", spec.out},
+                                 {"--checkpoint", spec.checkpoint},
+                                 {"--curve-csv", spec.curve_csv},
+                                 {"--curve-svg", spec.curve_svg}},
+                                spec.inputs);
+}
 
 // Hooks into a run. Both optional.
 struct TrainingCallbacks {
@@ -142,6 +159,8 @@ TrainingRunResult RunTraining(
   int best_cycle = 0;
   double best_rate = -1.0;
   std::vector<Net> best_nets;
+  io::OutputClaim own_claim;
+  if (spec.claim == nullptr) own_claim = ClaimTrainingFiles(spec);
   if (!spec.resume) RefuseExistingCheckpoint(spec.checkpoint);
   if (spec.resume) {
     const TrainerCheckpoint ckpt = LoadCheckpoint(spec.checkpoint);

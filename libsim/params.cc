@@ -19,11 +19,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <system_error>
 #include <utility>
 #include <variant>
+
+#include "libio/files.h"
 
 #ifndef STORMER_DEFAULT_DATA_DIR
 #define STORMER_DEFAULT_DATA_DIR "data"
@@ -493,6 +494,7 @@ void ValidateParams(const Params& params) {
 }
 
 void ApplyConf(std::string_view text, std::string_view filename, Params* params) {
+  text = io::SkipUtf8Bom(text);  // some editors start a UTF-8 file with one
   Params result = *params;
   std::vector<size_t> line_of(Entries().size(), 0);  // where each parameter was set (0: not)
   size_t line_number = 0;
@@ -524,16 +526,13 @@ void ApplyConf(std::string_view text, std::string_view filename, Params* params)
 }
 
 void ApplyConfFile(const std::string& path, Params* params) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw ParamsError(path + ": is a directory, not a conf file");
+  std::string text;
+  try {
+    text = io::ReadFile(path, kMaxConfBytes);
+  } catch (const io::FileError& e) {
+    throw ParamsError(e.what());
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParamsError(path + ": cannot open file");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) throw ParamsError(path + ": cannot read file");
-  ApplyConf(buf.str(), path, params);
+  ApplyConf(text, path, params);
 }
 
 std::vector<std::string> PresetNames() {
@@ -548,21 +547,33 @@ std::vector<std::string> PresetNames() {
   return names;
 }
 
+namespace {
+
+bool IsPresetPath(const std::string& name_or_path) {
+  return name_or_path.find('/') != std::string::npos ||
+         (name_or_path.size() >= 5 &&
+          name_or_path.compare(name_or_path.size() - 5, 5, ".conf") == 0);
+}
+
+}  // namespace
+
+std::string PresetPath(const std::string& name_or_path) {
+  return IsPresetPath(name_or_path) ? name_or_path
+                                    : DataDir() + "/params/" + name_or_path + ".conf";
+}
+
 Params LoadPreset(const std::string& name_or_path) {
   Params params;
-  const bool is_path =
-      name_or_path.find('/') != std::string::npos ||
-      (name_or_path.size() >= 5 && name_or_path.compare(name_or_path.size() - 5, 5, ".conf") == 0);
-  if (is_path) {
+  if (IsPresetPath(name_or_path)) {
     ApplyConfFile(name_or_path, &params);
     return params;
   }
   const std::vector<std::string> names = PresetNames();
   if (std::find(names.begin(), names.end(), name_or_path) == names.end()) {
-    throw ParamsError("unknown preset '" + name_or_path + "' (known presets: " + JoinNames(names) +
-                      "; looked in " + DataDir() + "/params)");
+    throw ParamsError("unknown preset '" + io::Clip(name_or_path) + "' (known presets: " +
+                      JoinNames(names) + "; looked in " + DataDir() + "/params)");
   }
-  ApplyConfFile(DataDir() + "/params/" + name_or_path + ".conf", &params);
+  ApplyConfFile(PresetPath(name_or_path), &params);
   return params;
 }
 

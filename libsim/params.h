@@ -93,7 +93,8 @@ bool SetParam(Params* params, std::string_view name, std::string_view value, std
 std::string GetParam(const Params& params, std::string_view name);
 
 /// Applies rcssserver conf-file text to *params. Accepted lines: blank, comments (`#` or
-/// `//` to end of line), and `[server::|player::]name = value` or `name : value`. Throws
+/// `//` to end of line), and `[server::|player::]name = value` or `name : value`; LF or CRLF
+/// line ends, and a UTF-8 byte-order mark at the start is skipped. Throws
 /// ParamsError "FILE:LINE: message" on a syntax error, an unknown name, a bad value or a value
 /// outside its valid range; after the last line the result must pass ValidateParams (a pair
 /// out of order names the line of the later of its two settings). On error *params is left
@@ -108,9 +109,17 @@ std::string FormatRange(const ParamRange& range);
 /// outside its valid range [lo, hi] (unit)" or "lower = a is greater than upper = b".
 void ValidateParams(const Params& params);
 
+/// The largest conf file read: a complete server.conf is about 10 KiB.
+inline constexpr size_t kMaxConfBytes = size_t{1} << 20;
+
 /// Reads a server.conf / player.conf file onto *params (see ApplyConf). A missing or
-/// unreadable file throws ParamsError naming it.
+/// unreadable file, one that is not a regular file (a folder, a device such as /dev/zero) or is
+/// larger than kMaxConfBytes throws ParamsError naming it.
 void ApplyConfFile(const std::string& path, Params* params);
+
+/// The conf file LoadPreset(name_or_path) reads: name_or_path itself when it is a path (it holds
+/// a '/' or ends in ".conf"), else DataDir()/params/NAME.conf (which may not exist).
+std::string PresetPath(const std::string& name_or_path);
 
 /// The names of the shipped presets: the files DataDir()/params/*.conf, sorted ("paper", "v19").
 std::vector<std::string> PresetNames();

@@ -5,20 +5,14 @@
 // dependence (%g: 6 significant digits, no trailing zeros, "-0" kept).
 #include "libsim/rcg_writer.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <ctime>
-#include <fstream>
 #include <initializer_list>
 #include <sstream>
 #include <stdexcept>
-#include <system_error>
 #include <utility>
 
 namespace stormer::sim {
@@ -28,6 +22,8 @@ constexpr double kPosPrec = 0.0001;  // m, m/cycle
 constexpr double kDirPrec = 0.001;   // deg
 constexpr int kSlots = 22;
 constexpr size_t kFlushBytes = 1 << 20;
+// The largest log ReadRcg reads: a full 6000-cycle game of 22 players is about 20 MiB.
+constexpr size_t kMaxRcgBytes = 512 * io::kMiB;
 
 double Quantize(double v, double q) { return std::rint(v / q) * q; }
 
@@ -102,8 +98,6 @@ void AppendGroup(std::string* out, std::string_view name, double v) {
 
 char SideChar(Side side) { return side == Side::kLeft ? 'l' : 'r'; }
 
-std::string ErrnoText(int err) { return std::error_code(err, std::generic_category()).message(); }
-
 std::string UtcDate() {
   const std::time_t now = std::time(nullptr);
   std::tm tm{};
@@ -148,13 +142,6 @@ std::string MessageLine(int time, int board, std::string_view text) {
   for (char c : text) line.push_back(c == '\n' || c == '\r' ? ' ' : c);
   line.append("\")");
   return line;
-}
-
-std::string ParentDir(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  if (slash == std::string::npos) return ".";
-  if (slash == 0) return "/";
-  return path.substr(0, slash);
 }
 
 }  // namespace
@@ -361,32 +348,19 @@ RcgWriter::RcgWriter(const std::string& path, const Params& params, const RcgSet
   server_param_line_ = RcgServerParamLine(params_);  // may throw invalid_argument
   player_param_line_ = RcgPlayerParamLine(params_);
 
-  // A unique temporary name in the target's directory, so that rename() is atomic.
-  static std::atomic<unsigned long long> counter{0};
-  int err = 0;
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    temp_path_ =
-        path_ + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
-    fd_ = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd_ >= 0) return;
-    err = errno;
-    if (err != EEXIST) break;
+  try {
+    file_ = io::AtomicFile(path_);
+  } catch (const io::FileError& e) {
+    state_ = State::kFailed;
+    throw std::runtime_error(std::string("rcg: ") + e.what());
   }
-  const std::string tmp = temp_path_;
-  temp_path_.clear();
-  state_ = State::kFailed;
-  throw std::runtime_error("rcg: cannot create '" + tmp + "' (for '" + path_ +
-                           "'): " + ErrnoText(err));
 }
 
-RcgWriter::~RcgWriter() {
-  if (state_ == State::kOpen || state_ == State::kFailed) Discard();
-}
+RcgWriter::~RcgWriter() = default;  // an uncommitted file_ removes its temporary file
 
 RcgWriter::RcgWriter(RcgWriter&& o) noexcept
     : path_(std::move(o.path_)),
-      temp_path_(std::move(o.temp_path_)),
-      fd_(std::exchange(o.fd_, -1)),
+      file_(std::move(o.file_)),
       state_(std::exchange(o.state_, State::kMovedFrom)),
       params_(std::move(o.params_)),
       settings_(std::move(o.settings_)),
@@ -402,17 +376,12 @@ RcgWriter::RcgWriter(RcgWriter&& o) noexcept
       have_score_(o.have_score_),
       score_l_(o.score_l_),
       score_r_(o.score_r_),
-      shows_written_(o.shows_written_) {
-  o.temp_path_.clear();
-}
+      shows_written_(o.shows_written_) {}
 
 RcgWriter& RcgWriter::operator=(RcgWriter&& o) noexcept {
   if (this == &o) return *this;
-  if (state_ == State::kOpen || state_ == State::kFailed) Discard();
   path_ = std::move(o.path_);
-  temp_path_ = std::move(o.temp_path_);
-  o.temp_path_.clear();
-  fd_ = std::exchange(o.fd_, -1);
+  file_ = std::move(o.file_);  // discards this writer's own temporary file
   state_ = std::exchange(o.state_, State::kMovedFrom);
   params_ = std::move(o.params_);
   settings_ = std::move(o.settings_);
@@ -534,19 +503,12 @@ void RcgWriter::Close() {
                              '_' + std::to_string(score_r_) + ')';
   Append(MessageLine(t, 1, result) + '\n' + TeamLine(t, settings_, score_l_, score_r_) + '\n');
   Flush();
-  if (::fsync(fd_) != 0) Fail("cannot fsync '" + temp_path_ + "'", errno);
-  const int fd = std::exchange(fd_, -1);
-  if (::close(fd) != 0) Fail("cannot close '" + temp_path_ + "'", errno);
-  if (::rename(temp_path_.c_str(), path_.c_str()) != 0) {
-    Fail("cannot rename '" + temp_path_ + "' to '" + path_ + "'", errno);
+  try {
+    file_.Commit();
+  } catch (const io::FileError& e) {
+    Fail(e);
   }
   state_ = State::kClosed;
-  // Make the rename durable; best effort (some file systems refuse fsync on directories).
-  const int dir = ::open(ParentDir(path_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir >= 0) {
-    (void)::fsync(dir);
-    (void)::close(dir);
-  }
 }
 
 void RcgWriter::Append(std::string_view text) {
@@ -555,34 +517,19 @@ void RcgWriter::Append(std::string_view text) {
 }
 
 void RcgWriter::Flush() {
-  size_t done = 0;
-  while (done < buffer_.size()) {
-    const ssize_t n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      Fail("cannot write '" + temp_path_ + "'", errno);
-    }
-    done += static_cast<size_t>(n);
+  try {
+    file_.Write(buffer_);
+  } catch (const io::FileError& e) {
+    Fail(e);
   }
   buffer_.clear();
 }
 
-void RcgWriter::Fail(const std::string& what, int err) {
-  Discard();
+void RcgWriter::Fail(const io::FileError& error) {
+  file_.Discard();
+  buffer_.clear();
   state_ = State::kFailed;
-  throw std::runtime_error("rcg: " + what + " (for '" + path_ + "'): " + ErrnoText(err));
-}
-
-void RcgWriter::Discard() noexcept {
-  if (fd_ >= 0) {
-    (void)::close(fd_);
-    fd_ = -1;
-  }
-  if (!temp_path_.empty()) {
-    (void)::unlink(temp_path_.c_str());
-    temp_path_.clear();
-  }
-  buffer_.clear();
+  throw std::runtime_error(std::string("rcg: ") + error.what());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -895,12 +842,13 @@ RcgLog ParseRcg(std::string_view text, std::string_view filename) {
 }
 
 RcgLog ReadRcg(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("rcg: cannot open '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw std::runtime_error("rcg: cannot read '" + path + "'");
-  return ParseRcg(text.str(), path);
+  std::string text;
+  try {
+    text = io::ReadFile(path, kMaxRcgBytes);
+  } catch (const io::FileError& e) {
+    throw std::runtime_error(std::string("rcg: ") + e.what());
+  }
+  return ParseRcg(text, path);
 }
 
 }  // namespace stormer::sim

@@ -9,9 +9,11 @@
 // exactly one `(show ...)` with the ball and all 22 player slots; at Close the result message
 // and a final `(team ...)` line. LF line ends only, no blank line anywhere.
 //
-// The file is written atomically: everything goes to a unique temporary file next to the target
-// (`<path>.tmp.<pid>.<n>`), which Close() flushes, fsyncs and renames onto the path. A writer
-// destroyed without Close() removes its temporary file and leaves the path untouched.
+// The file is written atomically (libio/atomic_file.h): everything goes to a unique temporary file
+// next to the target (`<path>.tmp.<pid>.<n>`, removed at a fatal signal), which Close() flushes,
+// fsyncs and renames onto the path. A writer destroyed without Close() removes its temporary
+// file and leaves the path untouched; a path that is not a regular file (a folder, a device) is
+// refused and never replaced.
 //
 // Typical use:
 //   RcgWriter log("game.rcg", params);
@@ -25,6 +27,8 @@
 #include <string_view>
 #include <vector>
 
+#include "libio/atomic_file.h"
+#include "libio/files.h"
 #include "libsim/geometry.h"
 #include "libsim/params.h"
 #include "libsim/play_mode.h"
@@ -83,6 +87,8 @@ std::string RcgShowLine(const Params& params, const WorldState& state, int versi
 class RcgWriter {
  public:
   /// Creates the temporary file next to `path` (nothing is written at `path` until Close).
+  /// Refuses (std::runtime_error) a path in a missing folder or one that exists but is not a
+  /// regular file.
   /// Copies params; the server_param line carries game_log_version = settings.version.
   /// Throws std::invalid_argument for a bad version, team name or start_date or Params that
   /// fail ValidateParams, and
@@ -120,7 +126,7 @@ class RcgWriter {
 
   /// The final path and the temporary file written until Close().
   const std::string& path() const { return path_; }
-  const std::string& temp_path() const { return temp_path_; }
+  const std::string& temp_path() const { return file_.temp_path(); }
   /// Number of show lines written so far.
   int shows_written() const { return shows_written_; }
   /// True after a successful Close().
@@ -133,12 +139,10 @@ class RcgWriter {
   void EnsureHeader(const WorldState* first);
   void Append(std::string_view text);
   void Flush();
-  [[noreturn]] void Fail(const std::string& what, int err);
-  void Discard() noexcept;
+  [[noreturn]] void Fail(const io::FileError& error);
 
   std::string path_;
-  std::string temp_path_;
-  int fd_ = -1;
+  io::AtomicFile file_;
   State state_ = State::kOpen;
   Params params_;
   RcgSettings settings_;

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 
+#include "libio/output_claim.h"
 #include "librl/settings_table.h"
 #include "librl/text.h"
 #include "libsim/rcg_writer.h"
@@ -54,15 +55,38 @@ PolicyFactory FactoryOf(const AttackEnv& env, const Candidate& c) {
   };
 }
 
+// The name of the i-th logged episode of a policy.
+std::string RcgLogName(const std::string& task, const std::string& policy, int i) {
+  return task + "-" + policy + "-" + std::to_string(i) + ".rcg";
+}
+
+// The logs a run may write (every policy of every task), claimed before any evaluation: the
+// folder is made if missing, each log must be replaceable, and the folder is locked.
+io::OutputClaim ClaimLogs(const AttackBenchSettings& s) {
+  if (s.rcg_dir.empty() || s.rcg_episodes <= 0) return {};
+  std::error_code ec;
+  std::filesystem::create_directories(s.rcg_dir, ec);
+  if (ec) throw io::FileError(s.rcg_dir, "cannot make the --rcg-dir folder: " + ec.message());
+  io::RunFolder logs{"--rcg-dir", s.rcg_dir, {}};
+  std::vector<std::string> policies = {"greedy", "ppq", "learned"};
+  policies.insert(policies.end(), std::begin(kLearners), std::end(kLearners));
+  for (const std::string& task : s.tasks) {
+    for (const std::string& policy : policies) {
+      for (int i = 0; i < s.rcg_episodes && i < s.episodes; ++i) {
+        logs.names.push_back(RcgLogName(task, policy, i));
+      }
+    }
+  }
+  return io::OutputClaim::Claim({}, {}, {logs});
+}
+
 void WriteLogs(const AttackEnv& env, const AttackBenchSettings& s, const std::string& task,
                const Candidate& c, std::vector<std::string>* notes) {
   if (s.rcg_dir.empty() || s.rcg_episodes <= 0) return;
-  std::filesystem::create_directories(s.rcg_dir);
   std::unique_ptr<AttackSkills> skills = env.LoadSkills();
   AttackPolicies policies = FactoryOf(env, c)();
   for (int i = 0; i < s.rcg_episodes && i < s.episodes; ++i) {
-    const std::string path =
-        s.rcg_dir + "/" + task + "-" + c.policy + "-" + std::to_string(i) + ".rcg";
+    const std::string path = s.rcg_dir + "/" + RcgLogName(task, c.policy, i);
     sim::RcgSettings rs;
     rs.team_l = "attack_" + c.policy;
     rs.team_r = "defence";
@@ -82,6 +106,18 @@ void WriteLogs(const AttackEnv& env, const AttackBenchSettings& s, const std::st
   }
 }
 
+// Refuses an empty task list and a task named twice (its rows would be printed twice).
+void CheckTaskList(const std::vector<std::string>& tasks) {
+  if (tasks.empty()) throw std::invalid_argument("--tasks: no task given (e.g. 2v1,2v2)");
+  for (size_t i = 0; i < tasks.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      if (tasks[i] == tasks[j]) {
+        throw std::invalid_argument("--tasks: " + rl::Clip(tasks[i]) + " is given twice");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::string ShippedPpqNetPath(const std::string& nets_dir, const std::string& task,
@@ -93,6 +129,8 @@ std::string ShippedPpqNetPath(const std::string& nets_dir, const std::string& ta
 std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
                                                std::vector<std::string>* notes) {
   std::vector<AttackBenchRow> rows;
+  CheckTaskList(s.tasks);
+  const io::OutputClaim logs = ClaimLogs(s);
   const std::string tactic_dir = s.tactic_nets_dir.empty() ? s.nets_dir : s.tactic_nets_dir;
   for (const std::string& task : s.tasks) {
     const AttackEnv env = MakeAttackEnv(task, s.preset, s.nets_dir);
@@ -121,7 +159,7 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
       c.policy = learner;
       c.source = path;
       c.map = map;
-      c.q = std::make_shared<AttackNets>(LoadAttackNets(path, env, map.get()));
+      c.q = std::make_shared<AttackNets>(LoadAttackNets(path, env, map.get(), learner));
       try {
         c.progress_rate =
             rl::ParseSettingNumber<double>(c.q->file.Metadata("progress_rate", "-1"), -1.0, 1.0);

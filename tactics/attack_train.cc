@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "libio/output_claim.h"
 #include "librl/binary_io.h"
 #include "librl/checkpoint.h"
 #include "librl/rng.h"
@@ -206,8 +207,8 @@ std::string ShippedAttackNetPath(const std::string& nets_dir, const std::string&
   return dir + "/tactic-" + task + "-" + learner + "-" + skills::PresetLabel(preset) + ".net";
 }
 
-AttackNets LoadAttackNets(const std::string& path, const AttackEnv& env,
-                          const rl::QFeatureMap* map) {
+AttackNets LoadAttackNets(const std::string& path, const AttackEnv& env, const rl::QFeatureMap* map,
+                          const std::string& learner) {
   AttackNets out;
   out.file = rl::LoadNetFile(path);
   const rl::NetFile& f = out.file;
@@ -217,6 +218,9 @@ AttackNets LoadAttackNets(const std::string& path, const AttackEnv& env,
   const std::string task = AttackTaskName(env.settings);
   if (f.Metadata("task") != task) {
     fail("nets of task '" + rl::Clip(f.Metadata("task")) + "', this is " + task);
+  }
+  if (f.Metadata("learner") != learner) {
+    fail("nets of learner '" + rl::Clip(f.Metadata("learner")) + "', expected " + learner);
   }
   if (f.params_hash != sim::ParamsHash(env.params)) {
     fail("trained under other physics (params hash " + rl::HexText(f.params_hash) + ", this is " +
@@ -245,7 +249,14 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
                               const AttackTrainCallbacks& callbacks) {
   const auto t_start = std::chrono::steady_clock::now();
   const S s = ResolveAttackTrainSettings(settings);
-  // A fresh run would overwrite an earlier run's checkpoint: refused before any work.
+  // The run's files are claimed (writable, four different files, not the preset, locked
+  // against a second run), and a fresh run that would overwrite an earlier run's checkpoint is
+  // refused, before any work.
+  const io::OutputClaim claim = io::OutputClaim::Claim({{"--out", s.out},
+                                                        {"--checkpoint", s.checkpoint},
+                                                        {"--curve-csv", s.curve_csv},
+                                                        {"--curve-svg", s.curve_svg}},
+                                                       {{"--preset", sim::PresetPath(s.preset)}});
   if (!s.resume) rl::RefuseExistingCheckpoint(s.checkpoint);
   const rl::SettingsTable<S> table = AttackTrainTable();
   const AttackEnv env = MakeAttackEnv(s.task, s.preset, s.nets_dir);
@@ -317,13 +328,22 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
     }
     rl::ByteReader in(ck.state, s.checkpoint);
     r.episodes_done = in.I64();
-    seconds_before = in.F64();
-    r.greedy_progress_rate = in.F64();
+    seconds_before = in.FiniteF64("the elapsed time");
+    r.greedy_progress_rate = in.FiniteF64("greedy's progress-set rate");
     r.transitions = in.I64();
     r.best_episodes = in.I64();
-    r.best_rate = in.F64();
+    r.best_rate = in.FiniteF64("the best progress-set rate");
     point_goals = in.I64();
     point_episodes = in.I64();
+    if (seconds_before < 0.0) in.Fail("negative elapsed time");
+    if (!(r.greedy_progress_rate >= 0.0 && r.greedy_progress_rate <= 1.0)) {
+      in.Fail("greedy's progress-set rate outside [0, 1]");
+    }
+    if (!(r.best_rate >= -1.0 && r.best_rate <= 1.0)) in.Fail("best rate outside [-1, 1]");
+    if (r.transitions < 0 || r.best_episodes < 0 || r.best_episodes > s.episodes ||
+        point_goals < 0 || point_episodes < point_goals) {
+      in.Fail("a count out of range");
+    }
     for (auto& l : learners) l->Load(&in);
     in.ExpectEnd();
     r.curve = rl::ParseCurveCsv(rl::MetadataValue(ck.metadata, "curve"), kExtraColumns,

@@ -112,14 +112,15 @@ struct AttackTrainResult {
 AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
                               const AttackTrainCallbacks& callbacks = {});
 
-/// Both agents' trained nets from a tactic net file, checked against the task; throws
-/// rl::FileError naming the file.
+/// Both agents' trained nets from a tactic net file, checked against the task and the learner
+/// that must have trained them (so that one learner's nets are never reported as another's);
+/// throws rl::FileError naming the file.
 struct AttackNets {
   std::array<rl::QNets, kNumAttackers> agents;
   rl::NetFile file;
 };
-AttackNets LoadAttackNets(const std::string& path, const AttackEnv& env,
-                          const rl::QFeatureMap* map);
+AttackNets LoadAttackNets(const std::string& path, const AttackEnv& env, const rl::QFeatureMap* map,
+                          const std::string& learner);
 
 /// "tactic-<task>-<learner>-<preset label>.net" in nets_dir ("" = DataDir()/nets): the shipped
 /// nets the benchmark plays.

@@ -9,6 +9,7 @@
 #include <exception>
 #include <memory>
 
+#include "libio/output_claim.h"
 #include "librl/fit.h"
 #include "librl/optimizer.h"
 #include "librl/rng.h"
@@ -176,6 +177,9 @@ PpqTrainResult TrainPpq(const PpqTrainSettings& in,
     s.out = "ppq-" + s.task + "-" + skills::PresetLabel(s.preset) + "-seed" +
             std::to_string(s.seed) + ".net";
   }
+  // The net file is claimed before any work: writable, not the preset, not another run's.
+  const io::OutputClaim claim =
+      io::OutputClaim::Claim({{"--out", s.out}}, {{"--preset", sim::PresetPath(s.preset)}});
   const AttackEnv env = MakeAttackEnv(s.task, s.preset, s.nets_dir);
   const AttackFeatureMap map(env.params, env.settings, env.rules);
   const int threads = s.threads > 0 ? s.threads : omp_get_max_threads();

@@ -4,9 +4,10 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string_view>
+
+#include "libio/files.h"
 
 namespace stormer::sim::trace {
 namespace {
@@ -384,18 +385,24 @@ TraceEpisode ParseEpisode(const std::string& json_text, const std::string& file,
 }
 
 std::vector<TraceEpisode> ReadTraceFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw TraceError(path + ": cannot open file");
-  std::vector<TraceEpisode> episodes;
-  std::string text;
-  int line = 0;
-  while (std::getline(in, text)) {
-    ++line;
-    if (!text.empty() && text.back() == '\r') text.pop_back();
-    if (text.find_first_not_of(" \t") == std::string::npos) continue;
-    episodes.push_back(ParseEpisode(text, path, line));
+  std::string bytes;
+  try {
+    bytes = io::ReadFile(path, kMaxTraceFileBytes);
+  } catch (const io::FileError& e) {
+    throw TraceError(e.what());
   }
-  if (in.bad()) throw TraceError(path + ":" + std::to_string(line + 1) + ": read error");
+  std::string_view text = io::SkipUtf8Bom(bytes);  // some editors start a UTF-8 file with one
+  std::vector<TraceEpisode> episodes;
+  int line = 0;
+  while (!text.empty()) {
+    ++line;
+    const size_t nl = text.find('\n');
+    std::string_view row = text.substr(0, nl);
+    text = nl == std::string_view::npos ? std::string_view() : text.substr(nl + 1);
+    if (!row.empty() && row.back() == '\r') row.remove_suffix(1);
+    if (row.find_first_not_of(" \t") == std::string_view::npos) continue;
+    episodes.push_back(ParseEpisode(std::string(row), path, line));
+  }
   if (episodes.empty()) throw TraceError(path + ": no episodes (empty traces file)");
   return episodes;
 }

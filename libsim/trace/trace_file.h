@@ -125,9 +125,13 @@ struct TraceEpisode {
 /// "FILE:LINE: message".
 TraceEpisode ParseEpisode(const std::string& json_text, const std::string& file, int line);
 
-/// Reads a whole traces file: one episode per non-blank line. Throws TraceError naming the
-/// file (and line) if it cannot be opened, a line is not a valid episode, or it holds no
-/// episode at all.
+/// The largest traces file read (the recorded ones are under 4 MiB).
+inline constexpr size_t kMaxTraceFileBytes = size_t{1} << 30;
+
+/// Reads a whole traces file: one episode per non-blank line (LF or CRLF; a UTF-8 byte-order
+/// mark at the start is skipped). Throws TraceError naming the file (and line) if it cannot be
+/// opened, is not a regular file or is larger than kMaxTraceFileBytes, a line is not a valid
+/// episode, or it holds no episode at all.
 std::vector<TraceEpisode> ReadTraceFile(const std::string& path);
 
 /// The episode's parameters: v19 defaults, then every "params" entry applied with SetParam

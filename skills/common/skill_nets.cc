@@ -41,8 +41,16 @@ rl::NetFile LoadSkillNetFile(const std::string& path, const sim::Params& params,
                      "'); this preset's hash is " + rl::HexText(hash));
   }
   const std::string stored = file.Metadata("task");
-  if (!stored.empty() && stored != task) {
-    throw SkillError(path + ": holds a " + stored + " net, expected " + task);
+  if (stored.empty()) {
+    throw SkillError(path + ": not a skill net file (no task in its metadata), expected " + task);
+  }
+  if (stored != task) {
+    throw SkillError(path + ": holds a " + io::Clip(stored) + " net, expected " + task);
+  }
+  const std::string trainer = file.Metadata("trainer");
+  if (trainer != "rtdp" && trainer != "fvi") {
+    throw SkillError(path + ": a " + task + " net of no known trainer ('" + io::Clip(trainer) +
+                     "'; skill nets are learned by rtdp or fvi)");
   }
   return file;
 }

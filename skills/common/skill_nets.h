@@ -4,8 +4,9 @@
 // the file <nets_dir>/<task>-<preset label>.net (nets_dir defaults to DataDir()/nets; the label is
 // the preset name, or a conf file's stem). A file is used only if it was trained under the same
 // physics (its params_hash equals ParamsHash of the preset), holds nets of that task (its "task"
-// metadata, if any) with the MDP's feature names, and its nets fit the MDP; anything else is an
-// error naming the file.
+// metadata, required) learned by a skill trainer (its "trainer" metadata: rtdp or fvi) with the
+// MDP's feature names, and its nets fit the MDP; anything else (a tactic or PPQ net, a bare
+// librl net file) is an error naming the file.
 #pragma once
 
 #include <stdexcept>

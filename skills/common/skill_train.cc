@@ -145,14 +145,8 @@ SkillTrainSettings ResolveSkillTrainSettings(const SkillTrainSettings& in,
   if (s.checkpoint.empty()) s.checkpoint = s.out + ".ckpt";
   if (s.curve_csv.empty()) s.curve_csv = stem + ".csv";
   if (s.curve_svg.empty()) s.curve_svg = stem + ".svg";
-  const std::string* paths[] = {&s.out, &s.checkpoint, &s.curve_csv, &s.curve_svg};
-  for (int i = 0; i < 4; ++i) {
-    for (int j = i + 1; j < 4; ++j) {
-      if (*paths[i] == *paths[j]) {
-        throw SkillError("output paths must differ: '" + rl::Clip(*paths[i]) + "' is used twice");
-      }
-    }
-  }
+  // Whether the four outputs are four different, writable files is the run's claim on them
+  // (rl::ClaimTrainingFiles), which compares the files themselves, not their names.
   return s;
 }
 

@@ -171,7 +171,9 @@ void WarmStartNets(const M& mdp, const MovePolicy<typename M::State>& teacher, i
 /// the trainer learns on when it differs from the evaluated one (e.g. a curriculum of start
 /// states; same features). `warm_policy` (a policy acting on train_mdp states; needed when
 /// s.warm_start_episodes > 0) is the teacher of the warm start (WarmStartNets). A fresh run
-/// (s.resume false) whose checkpoint exists is refused with rl::FileError before any work.
+/// (s.resume false) whose checkpoint exists, or outputs that cannot be claimed (the same file
+/// twice, a folder, a device, a missing folder, locked by another run), are refused with
+/// rl::FileError before any work.
 /// Throws what rl::RunTraining throws and rl::SettingError for a checkpoint of other settings.
 template <MoveMdp M>
 SkillTrainResult TrainMove(const M& mdp, const SkillTrainSettings& s,
@@ -180,8 +182,6 @@ SkillTrainResult TrainMove(const M& mdp, const SkillTrainSettings& s,
                            const std::function<bool(const typename M::State&)>& secondary = {},
                            const M* train_mdp = nullptr,
                            const MovePolicy<typename M::State>* warm_policy = nullptr) {
-  // Refused before any work (the warm start, the held-out starts) rather than in RunTraining.
-  if (!s.resume) rl::RefuseExistingCheckpoint(s.checkpoint);
   const M& trained = train_mdp != nullptr ? *train_mdp : mdp;
   if (s.threads > 0) omp_set_num_threads(s.threads);
   const uint64_t params_hash = sim::ParamsHash(mdp.params());
@@ -220,6 +220,12 @@ SkillTrainResult TrainMove(const M& mdp, const SkillTrainSettings& s,
       s.trainer == "fvi" ? "fitted patterns (states x loops)" : "updates (backed-up states)";
   spec.plot.references = info.references;
   spec.keep_best = s.keep_best;
+  spec.inputs = {{"--preset", sim::PresetPath(s.preset)}};
+  // Claimed and refused before any work (the warm start, the held-out starts) rather than in
+  // RunTraining.
+  const io::OutputClaim claim = rl::ClaimTrainingFiles(spec);
+  spec.claim = &claim;
+  if (!s.resume) rl::RefuseExistingCheckpoint(s.checkpoint);
 
   const std::vector<typename M::State> starts = rl::HeldOutStarts(mdp, 0, s.eval_states);
   const auto evaluate = [&](const std::vector<rl::Net>& nets) {

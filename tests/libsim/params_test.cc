@@ -3,6 +3,7 @@
 #include "libsim/params.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cmath>
@@ -984,7 +985,7 @@ TEST(ApplyConfFileTest, DirectoryIsAnErrorNamingIt) {
     ApplyConfFile(dir, &p);
     FAIL() << "a directory was read as an empty conf";
   } catch (const ParamsError& e) {
-    EXPECT_EQ(std::string(e.what()), dir + ": is a directory, not a conf file");
+    EXPECT_EQ(std::string(e.what()), dir + ": is a directory, not a regular file");
   }
   EXPECT_THROW(LoadPreset(dir + "/"), ParamsError);
 }
@@ -995,10 +996,69 @@ TEST(ApplyConfFileTest, MissingFile) {
     ApplyConfFile("/nonexistent/dir/server.conf", &p);
     FAIL() << "no error";
   } catch (const ParamsError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/dir/server.conf: cannot open file");
+    EXPECT_STREQ(
+        e.what(),
+        "/nonexistent/dir/server.conf: cannot open for reading: No such file or directory");
   }
   EXPECT_EQ(p, Params{});
   EXPECT_THROW(LoadPreset("/nonexistent/dir/x.conf"), ParamsError);
+}
+
+TEST(ApplyConfFileTest, AByteOrderMarkAtTheStartIsAccepted) {
+  // Such files exist in the wild (Windows editors); with CRLF line ends too.
+  const std::filesystem::path tmp = std::filesystem::temp_directory_path() / "stormer_bom.conf";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << "\xEF\xBB\xBFserver::ball_decay = 0.5\r\n# comment\r\nserver::player_decay = 0.3\r\n";
+  }
+  Params p;
+  ApplyConfFile(tmp.string(), &p);
+  EXPECT_EQ(p.ball_decay, 0.5);
+  EXPECT_EQ(p.player_decay, 0.3);
+  // ApplyConf on text (a traces file's params, a test) skips it too; anywhere else it is text.
+  Params q;
+  ApplyConf(
+      "\xEF\xBB\xBF"
+      "ball_decay : 0.25\n",
+      "mem.conf", &q);
+  EXPECT_EQ(q.ball_decay, 0.25);
+  EXPECT_THROW(ApplyConf("ball_decay = 0.25\n\xEF\xBB\xBF"
+                         "ball_decay = 0.5\n",
+                         "mem.conf", &q),
+               ParamsError);
+  std::filesystem::remove(tmp);
+}
+
+TEST(ApplyConfFileTest, DevicesPipesAndHugeFilesAreRefusedBeforeReading) {
+  // --preset /dev/zero used to read until memory ran out.
+  for (const char* path : {"/dev/zero", "/dev/null"}) {
+    try {
+      LoadPreset(path);
+      ADD_FAILURE() << path;
+    } catch (const ParamsError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                std::string(path) + ": is a character device, not a regular file");
+    }
+  }
+  const std::filesystem::path fifo = std::filesystem::temp_directory_path() / "stormer_fifo.conf";
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THROW(LoadPreset(fifo.string()), ParamsError);  // without blocking on the open
+  std::filesystem::remove(fifo);
+  // A file larger than the cap, even a sparse one, is refused naming its size.
+  const std::filesystem::path big = std::filesystem::temp_directory_path() / "stormer_big.conf";
+  std::filesystem::remove(big);
+  { std::ofstream(big.string()) << "# big\n"; }
+  std::filesystem::resize_file(big, kMaxConfBytes + 1);
+  try {
+    LoadPreset(big.string());
+    ADD_FAILURE() << "a file over the cap was read";
+  } catch (const ParamsError& e) {
+    EXPECT_NE(std::string(e.what()).find(big.string() + ": is larger than the 1.0 MiB"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(big);
 }
 
 TEST(ApplyConfFileTest, ErrorsNameThePath) {

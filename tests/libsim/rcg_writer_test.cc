@@ -589,16 +589,33 @@ TEST_F(RcgWriterTest, UnwritableLocationsThrowNamingThePath) {
     ASSERT_EQ(::mkdir(ro.c_str(), 0500), 0);
     EXPECT_THROW(RcgWriter(ro + "/game.rcg", params, FixedSettings()), std::runtime_error);
   }
-  // The rename fails if the path is a directory: the temporary file is removed.
+  // A directory, a named pipe or a device (through a link to /dev/null) is refused at once and
+  // never replaced.
   ASSERT_EQ(::mkdir(Path("is_dir.rcg").c_str(), 0700), 0);
-  RcgWriter w(Path("is_dir.rcg"), params, FixedSettings());
+  ASSERT_EQ(::mkfifo(Path("fifo.rcg").c_str(), 0600), 0);
+  ASSERT_EQ(::symlink("/dev/null", Path("null.rcg").c_str()), 0);
+  for (const char* name : {"is_dir.rcg", "fifo.rcg", "null.rcg"}) {
+    try {
+      RcgWriter bad(Path(name), params, FixedSettings());
+      ADD_FAILURE() << "no exception for " << name;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(Path(name)), std::string::npos) << e.what();
+    }
+  }
+  struct stat st {};
+  ASSERT_EQ(::stat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+  // A path that becomes a directory while the log is written is not replaced either: Close
+  // fails and the temporary file is removed.
+  RcgWriter w(Path("later_dir.rcg"), params, FixedSettings());
   const std::string tmp = w.temp_path();
   EXPECT_TRUE(Exists(tmp));
+  ASSERT_EQ(::mkdir(Path("later_dir.rcg").c_str(), 0700), 0);
   try {
     w.Close();
     ADD_FAILURE() << "no exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(Path("is_dir.rcg")), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(Path("later_dir.rcg")), std::string::npos) << e.what();
   }
   EXPECT_FALSE(Exists(tmp));
   EXPECT_THROW(w.Write(Episode(params)[0]), std::runtime_error);  // failed for good

@@ -120,12 +120,20 @@ TEST(AttackTrain, TheNetFileHoldsBothAgentsAndLoadsForItsTaskOnly) {
   TrainAttack(s);
   const AttackEnv env = MakeAttackEnv("2v1", "v19", "");
   const AttackFeatureMap map(env.params, env.settings, env.rules);
-  const AttackNets nets = LoadAttackNets(s.out, env, &map);
+  const AttackNets nets = LoadAttackNets(s.out, env, &map, "iql");
   EXPECT_EQ(nets.agents[0].num_actions(), kNumMoves);
   EXPECT_EQ(nets.file.Metadata("learner"), "iql");
   const AttackEnv other = MakeAttackEnv("2v2", "v19", "");
   const AttackFeatureMap other_map(other.params, other.settings, other.rules);
-  EXPECT_THROW(LoadAttackNets(s.out, other, &other_map), rl::FileError);
+  EXPECT_THROW(LoadAttackNets(s.out, other, &other_map, "iql"), rl::FileError);
+  // An iql net file is not an nfq (or any other learner's) net file.
+  try {
+    LoadAttackNets(s.out, env, &map, "nfq");
+    ADD_FAILURE() << "an iql net loaded as nfq";
+  } catch (const rl::FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("learner 'iql', expected nfq"), std::string::npos)
+        << e.what();
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -4,6 +4,7 @@
 #include "libsim/trace/trace_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cstdio>
 #include <fstream>
@@ -138,6 +139,39 @@ TEST(TraceFileTest, ReadsFileSkippingBlankLines) {
   ASSERT_EQ(eps.size(), 2u);
   EXPECT_EQ(eps[0].line, 1);
   EXPECT_EQ(eps[1].line, 3);
+}
+
+TEST(TraceFileTest, AByteOrderMarkAtTheStartIsSkipped) {
+  // Some editors start a UTF-8 file with EF BB BF; CRLF line ends keep working with it.
+  const std::string path = WriteTemp("bom.jsonl", "\xEF\xBB\xBF" + OneLine(SmallEpisode()) +
+                                                      "\r\n" + OneLine(SmallEpisode()) + "\r\n");
+  const auto eps = ReadTraceFile(path);
+  std::remove(path.c_str());
+  ASSERT_EQ(eps.size(), 2u);
+  EXPECT_EQ(eps[0].name, "tiny");
+  EXPECT_EQ(eps[1].line, 2);
+}
+
+TEST(TraceFileTest, DevicesAndPipesAreRefusedWithoutReading) {
+  // /dev/zero never ends and a pipe without a writer never answers: both refused at once.
+  for (const std::string& path : {std::string("/dev/zero"), ::testing::TempDir()}) {
+    try {
+      ReadTraceFile(path);
+      ADD_FAILURE() << path;
+    } catch (const TraceError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(path + ": is a ", 0), 0u) << e.what();
+    }
+  }
+  const std::string fifo = ::testing::TempDir() + "/traces_fifo.jsonl";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  try {
+    ReadTraceFile(fifo);
+    ADD_FAILURE() << "a FIFO was read";
+  } catch (const TraceError& e) {
+    EXPECT_EQ(std::string(e.what()), fifo + ": is a named pipe (FIFO), not a regular file");
+  }
+  std::remove(fifo.c_str());
 }
 
 TEST(TraceFileTest, BrokenJsonLineNamesFileAndLine) {
@@ -298,7 +332,7 @@ TEST(TraceFileTest, MissingAndEmptyFiles) {
     ReadTraceFile(::testing::TempDir() + "/does_not_exist.jsonl");
     FAIL();
   } catch (const TraceError& e) {
-    EXPECT_NE(std::string(e.what()).find("does_not_exist.jsonl: cannot open file"),
+    EXPECT_NE(std::string(e.what()).find("does_not_exist.jsonl: cannot open for reading"),
               std::string::npos);
   }
   EXPECT_NE(ReadError("empty.jsonl", "\n\n").find("empty.jsonl: no episodes"), std::string::npos);

@@ -59,7 +59,8 @@ class KickDefTest : public ::testing::Test {
     file.nets = MakeValueNets(mdp, {20}, 0.5, 7);
     file.feature_names = mdp.FeatureNames();
     file.params_hash = sim::ParamsHash(params);
-    file.metadata = {{"task", KickTaskName(c)}, {"preset", physics}, {"encoding", "K5"}};
+    file.metadata = {
+        {"task", KickTaskName(c)}, {"preset", physics}, {"encoding", "K5"}, {"trainer", "rtdp"}};
     const std::string path = SkillNetPath(dir_.string(), KickTaskName(c), name_preset);
     rl::SaveNetFile(path, file);
     return path;
