@@ -143,9 +143,13 @@ AtomicFile::AtomicFile(const std::string& path) : path_(path) {
   for (int attempt = 0; attempt < 100; ++attempt) {
     temp_ = real_ + ".tmp." + std::to_string(static_cast<long>(::getpid())) + "." +
             std::to_string(counter.fetch_add(1));
+    // Registered before it exists: a signal between the creation and the registration must not
+    // leave it behind (the name is this process's own, so removing it early harms nothing).
+    slot_ = RegisterForRemoval(temp_);
     fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd_ >= 0) break;
     err = errno;
+    UnregisterForRemoval(std::exchange(slot_, -1));
     if (err != EEXIST) break;
   }
   if (fd_ < 0) {
@@ -153,7 +157,6 @@ AtomicFile::AtomicFile(const std::string& path) : path_(path) {
     temp_.clear();
     throw FileError(path_, "cannot create the temporary file '" + tmp + "': " + ErrnoText(err));
   }
-  slot_ = RegisterForRemoval(temp_);
   // A replaced file keeps its permissions.
   struct stat st {};
   if (::stat(real_.c_str(), &st) == 0) (void)::fchmod(fd_, st.st_mode & 07777);

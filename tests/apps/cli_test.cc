@@ -57,6 +57,15 @@ TEST(CliTest, BenchmarkRejectsBadNumbers) {
   ExpectBadInput("benchmark --sim --preset /tmp", "/tmp");
 }
 
+TEST(CliTest, BenchmarkListFlagsRefuseEmptyAndRepeatedItems) {
+  // An empty table with exit 0, or every row twice, used to be printed.
+  ExpectBadInput("benchmark --tasks ''", "--tasks: empty list");
+  ExpectBadInput("benchmark --tasks 2v1,2v1", "--tasks 2v1,2v1: 2v1 is given twice");
+  ExpectBadInput("benchmark --tasks 2v1,,2v2", "an empty item");
+  ExpectBadInput("benchmark --skill kick --variants 2.5,2.5", "2.5 is given twice");
+  ExpectBadInput("benchmark --skill kick --presets ''", "--presets: empty list");
+}
+
 TEST(CliTest, TrainKickRejectsBadSettings) {
   ExpectBadInput("train-kick --lr abc", "--lr");
   ExpectBadInput("train-kick --lr nan", "--lr");

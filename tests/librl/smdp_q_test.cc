@@ -972,6 +972,27 @@ TEST(Nfq, SaveLoadRoundTripContinuesIdentically) {
     EXPECT_THROW(a.Load(&r), FileError);
     EXPECT_EQ(a.size(), 400);  // unchanged
   }
+  // Non-finite observations (a valid file otherwise) are refused: they would change the nets.
+  for (const double bad :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    std::vector<SmdpTransition> bad_obs = fine;
+    bad_obs[2].obs[1] = bad;
+    std::vector<SmdpTransition> bad_next = fine;
+    for (SmdpTransition& t : bad_next) {
+      if (t.next_obs.size() != 0) t.next_obs[0] = bad;
+    }
+    for (const std::vector<SmdpTransition>& ts : {bad_obs, bad_next}) {
+      const std::string b = state_with(ts);
+      ByteReader r(b, "nan");
+      try {
+        a.Load(&r);
+        ADD_FAILURE() << "a transition with " << bad << " was loaded";
+      } catch (const FileError& e) {
+        EXPECT_NE(std::string(e.what()).find("value is not finite"), std::string::npos) << e.what();
+      }
+      EXPECT_EQ(a.size(), 400);  // unchanged
+    }
+  }
   // Target count differing from the transitions' is refused.
   std::string wrong_count = state_with(fine);
   wrong_count.resize(wrong_count.size() - 8 * 3 - 4);

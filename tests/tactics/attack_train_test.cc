@@ -6,10 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstring>
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include "librl/binary_io.h"
+#include "librl/checkpoint.h"
 #include "tactics/attack_bench.h"
 #include "tactics/ppq.h"
 #include "tests/librl/temp_path.h"
@@ -106,6 +109,50 @@ TEST_P(AttackTrainTest, AStoppedRunResumesBitIdentically) {
   AttackTrainSettings other = cut;
   other.lr = 0.5;
   EXPECT_THROW(TrainAttack(other), std::exception);
+  std::filesystem::remove_all(dir);
+}
+
+// A checkpoint whose checksum is valid but whose numbers are not: the elapsed time NaN (it
+// resumed, wrote a nan curve row, and the run's next checkpoint was then refused), or a rate
+// outside [0, 1]. Refused on resume, naming the file and the number.
+TEST(AttackTrainCheckpointTest, NonFiniteOrOutOfRangeNumbersAreRefusedOnResume) {
+  const std::string dir = rl::testing::TempPath("tactics", "attack_train_nan");
+  std::filesystem::create_directories(dir);
+  AttackTrainSettings s = Tiny("iql", dir);
+  std::atomic<bool> stop{true};
+  AttackTrainCallbacks callbacks;
+  callbacks.stop = &stop;
+  ASSERT_TRUE(TrainAttack(s, callbacks).stopped);
+  const std::string ckpt = dir + "/iql.ckpt";
+  const rl::TrainerCheckpoint good = rl::LoadCheckpoint(ckpt);
+  // The state: episodes (i64), elapsed seconds (f64), greedy's rate (f64), ...
+  auto with_double_at = [&](size_t offset, double v) {
+    rl::TrainerCheckpoint c = good;
+    std::memcpy(c.state.data() + offset, &v, sizeof v);
+    rl::SaveCheckpoint(ckpt, c);
+  };
+  s.resume = true;
+  const struct {
+    size_t offset;
+    double value;
+    const char* message;
+  } cases[] = {{8, std::numeric_limits<double>::quiet_NaN(), "the elapsed time is not finite"},
+               {8, std::numeric_limits<double>::infinity(), "the elapsed time is not finite"},
+               {8, -1.0, "negative elapsed time"},
+               {16, std::numeric_limits<double>::quiet_NaN(), "greedy's progress-set rate is not"},
+               {16, 1.5, "greedy's progress-set rate outside [0, 1]"}};
+  for (const auto& c : cases) {
+    with_double_at(c.offset, c.value);
+    try {
+      TrainAttack(s);
+      ADD_FAILURE() << c.message;
+    } catch (const rl::FileError& e) {
+      EXPECT_EQ(e.file(), ckpt);
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    }
+  }
+  rl::SaveCheckpoint(ckpt, good);
+  EXPECT_TRUE(TrainAttack(s).resumed);
   std::filesystem::remove_all(dir);
 }
 
