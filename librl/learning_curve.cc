@@ -52,7 +52,7 @@ T ParseNumber(std::string_view text, const std::string& label, int line, const c
   if constexpr (std::is_floating_point_v<T>) finite = std::isfinite(value);
   if (r.ec != std::errc() || r.ptr != text.data() + text.size() || text.empty() || !finite) {
     throw FileError(
-        label, "line " + std::to_string(line) + ": bad " + column + " '" + std::string(text) + "'");
+        label, "line " + std::to_string(line) + ": bad " + column + " '" + io::Clip(text) + "'");
   }
   return value;
 }

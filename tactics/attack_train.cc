@@ -214,7 +214,7 @@ AttackNets LoadAttackNets(const std::string& path, const AttackEnv& env, const r
   const rl::NetFile& f = out.file;
   auto fail = [&](const std::string& what) { throw rl::FileError(path, what); };
   if (f.Metadata("kind") != "tactic")
-    fail("not a tactic net file (kind '" + f.Metadata("kind") + "')");
+    fail("not a tactic net file (kind '" + rl::Clip(f.Metadata("kind")) + "')");
   const std::string task = AttackTaskName(env.settings);
   if (f.Metadata("task") != task) {
     fail("nets of task '" + rl::Clip(f.Metadata("task")) + "', this is " + task);

@@ -291,7 +291,8 @@ PpqTrainResult TrainPpq(const PpqTrainSettings& in,
 PpqNets LoadPpqNets(const std::string& path, const AttackEnv& env) {
   const rl::NetFile f = rl::LoadNetFile(path);
   auto fail = [&](const std::string& what) { throw rl::FileError(path, what); };
-  if (f.Metadata("kind") != "ppq") fail("not a PPQ net file (kind '" + f.Metadata("kind") + "')");
+  if (f.Metadata("kind") != "ppq")
+    fail("not a PPQ net file (kind '" + rl::Clip(f.Metadata("kind")) + "')");
   const std::string task = AttackTaskName(env.settings);
   if (f.Metadata("task") != task) fail("nets of task '" + rl::Clip(f.Metadata("task")) + "'");
   if (f.params_hash != sim::ParamsHash(env.params)) fail("trained under other physics");
