@@ -1,6 +1,8 @@
 // The valid range of one parameter (the last column of params_table.h): an interval of the real
 // line whose ends may be open, closed or infinite. Used to refuse physically impossible values
-// (ball_speed_max = 0, a negative decay) when Params are loaded or validated (params.h).
+// (ball_speed_max = 0, a negative decay, a ball_size of 1e308) when Params are loaded or
+// validated (params.h). The table's rows use Closed ranges (finite at both ends, see the rule
+// in params_table.h) or kAnyValue; there is deliberately no helper for an open-ended range.
 #pragma once
 
 #include <limits>
@@ -20,6 +22,11 @@ struct ParamRange {
     const bool below = hi_open ? v < hi : v <= hi;
     return above && below;
   }
+  /// Whether both ends are finite.
+  constexpr bool IsFinite() const {
+    return lo > -std::numeric_limits<double>::infinity() &&
+           hi < std::numeric_limits<double>::infinity();
+  }
   /// Whether the range is the whole real line (no restriction beyond finiteness).
   constexpr bool IsUnrestricted() const {
     return lo == -std::numeric_limits<double>::infinity() &&
@@ -28,14 +35,8 @@ struct ParamRange {
   constexpr bool operator==(const ParamRange&) const = default;
 };
 
-/// Any finite value.
+/// Any finite value (booleans, strings and the rows not used by the physics).
 inline constexpr ParamRange kAnyValue{};
-/// (0, inf).
-inline constexpr ParamRange kPositive{0.0, std::numeric_limits<double>::infinity(), true, true};
-/// [lo, inf).
-constexpr ParamRange AtLeast(double lo) {
-  return {lo, std::numeric_limits<double>::infinity(), false, true};
-}
 /// [lo, hi].
 constexpr ParamRange Closed(double lo, double hi) { return {lo, hi, false, false}; }
 /// (lo, hi].

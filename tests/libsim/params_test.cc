@@ -3,6 +3,7 @@
 #include "libsim/params.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -494,43 +495,66 @@ const ParamInfo& Info(std::string_view name) {
 }
 
 TEST(ParamRangeTest, FormatAndContains) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   EXPECT_EQ(FormatRange(kAnyValue), "any finite value");
-  EXPECT_EQ(FormatRange(kPositive), "(0, inf)");
-  EXPECT_EQ(FormatRange(AtLeast(-1)), "[-1, inf)");
+  EXPECT_EQ(FormatRange(ParamRange{0.0, kInf, true, true}), "(0, inf)");
+  EXPECT_EQ(FormatRange(ParamRange{-1.0, kInf, false, true}), "[-1, inf)");
   EXPECT_EQ(FormatRange(Closed(-180, 180)), "[-180, 180]");
   EXPECT_EQ(FormatRange(OpenClosed(0, 1)), "(0, 1]");
-  EXPECT_FALSE(kPositive.Contains(0.0));
-  EXPECT_TRUE(kPositive.Contains(5e-324));
+  EXPECT_EQ(FormatRange(Closed(0.001, 1e6)), "[0.001, 1000000]");
   EXPECT_TRUE(OpenClosed(0, 1).Contains(1.0));
   EXPECT_FALSE(OpenClosed(0, 1).Contains(0.0));
   EXPECT_TRUE(Closed(0, 1).Contains(0.0));
   EXPECT_FALSE(Closed(0, 1).Contains(1.0000000000000002));
-  for (const ParamRange& r : {kAnyValue, kPositive, AtLeast(0), Closed(0, 1)}) {
+  for (const ParamRange& r : {kAnyValue, OpenClosed(0, 1), Closed(0, 1)}) {
     EXPECT_FALSE(r.Contains(std::nan(""))) << FormatRange(r);
   }
+  EXPECT_TRUE(Closed(0, 1).IsFinite());
+  EXPECT_FALSE(kAnyValue.IsFinite());
+  EXPECT_FALSE((ParamRange{0.0, kInf, true, true}).IsFinite());
 }
 
-TEST(ParamRangeTest, OnlyPhysicsNumbersAreRestricted) {
-  int restricted = 0;
+// The rows "not used by the physics" that still get a range: the .rcg writer writes one line
+// per player type, type 0 takes foul_detect_probability, and the server's hetero-type
+// generation computes from the others.
+bool RangedThoughUnused(const ParamInfo& info) {
+  return info.name == "player_types" || info.name == "foul_detect_probability" ||
+         info.name.find("catchable_area_l_stretch") != std::string_view::npos ||
+         info.name.find("_delta_") != std::string_view::npos;
+}
+
+// Every number that enters the physics, a loop or an allocation has a closed, finite range
+// (params_table.h's rule): nobody may add an open-ended range (0, inf) to such a row.
+TEST(ParamRangeTest, EveryNumberThatMattersHasAClosedFiniteRange) {
+  int ranged = 0;
   for (const ParamInfo& info : ParamTable()) {
     const bool numeric = info.kind == ParamKind::kReal || info.kind == ParamKind::kInt;
-    if (!numeric || IsUnusedByPhysics(info)) {
+    if (!numeric || (IsUnusedByPhysics(info) && !RangedThoughUnused(info))) {
       EXPECT_EQ(info.range, kAnyValue) << info.name;
-    } else if (!(info.range == kAnyValue)) {
-      ++restricted;
+      continue;
     }
+    ++ranged;
+    EXPECT_TRUE(info.range.IsFinite()) << info.name << " " << FormatRange(info.range);
+    EXPECT_FALSE(info.range.lo_open || info.range.hi_open)
+        << info.name << " " << FormatRange(info.range);
+    EXPECT_LT(info.range.lo, info.range.hi) << info.name;
   }
-  EXPECT_EQ(restricted, 76);  // the rows of the rules in params_table.h
+  EXPECT_EQ(ranged, 109);  // 83 physics rows, player_types, foul_detect_probability, 24 hetero
   // The rules of params_table.h on representative rows.
-  EXPECT_EQ(Info("ball_speed_max").range, kPositive);
-  EXPECT_EQ(Info("ball_decay").range, OpenClosed(0, 1));  // a divisor in the kick noise
-  EXPECT_EQ(Info("player_decay").range, Closed(0, 1));
-  EXPECT_EQ(Info("player_size").range, kPositive);
-  EXPECT_EQ(Info("kick_rand").range, AtLeast(0));
+  EXPECT_EQ(Info("ball_speed_max").range, Closed(0.01, 100));
+  EXPECT_EQ(Info("ball_decay").range, Closed(0.01, 1));  // a divisor in the kick noise
+  EXPECT_EQ(Info("player_decay").range, Closed(0.01, 1));
+  EXPECT_EQ(Info("player_size").range, Closed(0.001, 10));
+  EXPECT_EQ(Info("ball_size").range, Closed(0.001, 10));
+  EXPECT_EQ(Info("kickable_margin").range, Closed(0.01, 10));
+  EXPECT_EQ(Info("dash_power_rate").range, Closed(0, 1));
+  EXPECT_EQ(Info("kick_rand").range, Closed(0, 10));
+  EXPECT_EQ(Info("player_rand").range, Closed(0, 1));
   EXPECT_EQ(Info("maxmoment").range, Closed(-180, 180));
-  EXPECT_EQ(Info("half_time").range, AtLeast(-1));
-  EXPECT_EQ(Info("stamina_capacity").range, kAnyValue);  // negative = unlimited
-  EXPECT_EQ(Info("maxpower").range, kAnyValue);          // bounded by minpower <= maxpower only
+  EXPECT_EQ(Info("half_time").range, Closed(-1, 1e6));
+  EXPECT_EQ(Info("stamina_capacity").range, Closed(-1e9, 1e9));  // negative = unlimited
+  EXPECT_EQ(Info("maxpower").range, Closed(1, 1000));            // divides the kick noise
+  EXPECT_EQ(Info("player_types").range, Closed(1, 32767));       // the server's Int16
 }
 
 TEST(ParamRangeTest, DefaultsPresetsAndTraceParamsAreValid) {
@@ -543,21 +567,24 @@ TEST(ParamRangeTest, DefaultsPresetsAndTraceParamsAreValid) {
 
 TEST(ParamRangeTest, ImpossibleValuesInAConfNameFileLineAndRange) {
   EXPECT_EQ(ConfError("# header\nserver::ball_speed_max = 0\n"),
-            "conf/bad.conf:2: ball_speed_max = 0 is outside its valid range (0, inf) (m/cycle)");
+            "conf/bad.conf:2: ball_speed_max = 0 is outside its valid range [0.01, 100] "
+            "(m/cycle)");
   EXPECT_EQ(ConfError("ball_decay : -0.1"),
-            "conf/bad.conf:1: ball_decay = -0.1 is outside its valid range (0, 1] (1/cycle)");
+            "conf/bad.conf:1: ball_decay = -0.1 is outside its valid range [0.01, 1] (1/cycle)");
   EXPECT_EQ(ConfError("kick_rand = 0\nplayer_decay = 1.5"),
-            "conf/bad.conf:2: player_decay = 1.5 is outside its valid range [0, 1] (1/cycle)");
+            "conf/bad.conf:2: player_decay = 1.5 is outside its valid range [0.01, 1] (1/cycle)");
   EXPECT_EQ(ConfError("tackle_cycles = -3"),
-            "conf/bad.conf:1: tackle_cycles = -3 is outside its valid range [0, inf) (cycles)");
+            "conf/bad.conf:1: tackle_cycles = -3 is outside its valid range [0, 1000000] "
+            "(cycles)");
   EXPECT_EQ(ConfError("maxneckang = 200"),
             "conf/bad.conf:1: maxneckang = 200 is outside its valid range [-180, 180] (deg)");
   EXPECT_EQ(ConfError("catch_probability = 1.01"),
             "conf/bad.conf:1: catch_probability = 1.01 is outside its valid range [0, 1] (1)");
   // The edges themselves are valid.
-  EXPECT_EQ(ConfError("ball_decay = 1\nplayer_decay = 0\nkick_rand = 0\nmaxmoment = 180"), "");
+  EXPECT_EQ(ConfError("ball_decay = 1\nplayer_decay = 0.01\nkick_rand = 0\nmaxmoment = 180"), "");
+  EXPECT_EQ(ConfError("stamina_capacity = -1\nwind_dir = -360\nmaxpower = 1000"), "");
   // Unrestricted rows take any finite value.
-  EXPECT_EQ(ConfError("stamina_capacity = -1\nwind_dir = -720\nport = -5\nmaxpower = 1e300"), "");
+  EXPECT_EQ(ConfError("port = -5\nrandom_seed = 2000000000\nvisible_angle = 1e300"), "");
 }
 
 TEST(ParamRangeTest, PairsOutOfOrderNameTheLaterLine) {
@@ -590,7 +617,7 @@ TEST(ParamRangeTest, RangeErrorsLeaveParamsUnchanged) {
   EXPECT_EQ(p, before);
   std::string error;
   EXPECT_FALSE(SetParam(&p, "ball_speed_max", "-3", &error));
-  EXPECT_EQ(error, "ball_speed_max = -3 is outside its valid range (0, inf) (m/cycle)");
+  EXPECT_EQ(error, "ball_speed_max = -3 is outside its valid range [0.01, 100] (m/cycle)");
   EXPECT_FALSE(SetParam(&p, "simulator_step", "0", &error));
   EXPECT_EQ(p, before);
 }
@@ -606,15 +633,18 @@ TEST(ParamRangeTest, ValidateParamsRefusesWhatCodeSets) {
   };
   Params p;
   p.ball_speed_max = 0.0;
-  EXPECT_EQ(problem(p), "ball_speed_max = 0 is outside its valid range (0, inf) (m/cycle)");
+  EXPECT_EQ(problem(p), "ball_speed_max = 0 is outside its valid range [0.01, 100] (m/cycle)");
   p = Params{};
   p.ball_decay = std::nan("");
-  EXPECT_EQ(problem(p), "ball_decay = nan is outside its valid range (0, 1] (1/cycle)");
+  EXPECT_EQ(problem(p), "ball_decay = nan is outside its valid range [0.01, 1] (1/cycle)");
   p = Params{};
-  p.stamina_capacity = std::numeric_limits<double>::infinity();  // unrestricted, but finite
+  p.stamina_capacity = std::numeric_limits<double>::infinity();
   EXPECT_EQ(problem(p),
-            "stamina_capacity = inf is outside its valid range any finite value "
+            "stamina_capacity = inf is outside its valid range [-1000000000, 1000000000] "
             "(stamina)");
+  p = Params{};
+  p.visible_angle = std::numeric_limits<double>::infinity();  // unrestricted, but finite
+  EXPECT_EQ(problem(p), "visible_angle = inf is outside its valid range any finite value");
   p = Params{};
   p.minneckmoment = 10.0;
   p.maxneckmoment = 5.0;
@@ -629,8 +659,46 @@ TEST(ParamRangeTest, ValidateParamsRefusesWhatCodeSets) {
     ADD_FAILURE() << "no error";
   } catch (const ParamsError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "ok.conf: player_size = -1 is outside its valid range (0, inf) (m)");
+              "ok.conf: player_size = -1 is outside its valid range [0.001, 10] (m)");
   }
+}
+
+// Values that once hung the tools (a squared radius overflowing to infinity in the goal-post
+// push-out, a kickable ring too thin for the kick's start sampler, one .rcg player_type line
+// per type up to 2e9) or failed only downstream (a dash of 1e308 in the .rcg writer) are
+// refused on the line that sets them, in a conf text and in a conf file.
+TEST(ParamRangeTest, FormerHangValuesAreRefusedWhereTheyAreRead) {
+  const struct {
+    std::string line;
+    std::string message;
+  } cases[] = {
+      {"server::ball_size = 1e308", "ball_size = 1e308 is outside its valid range [0.001, 10] (m)"},
+      {"server::player_size = 1e200",
+       "player_size = 1e200 is outside its valid range [0.001, 10] (m)"},
+      {"server::kickable_margin = 1e-300",
+       "kickable_margin = 1e-300 is outside its valid range [0.01, 10] (m)"},
+      {"server::dash_power_rate = 1e308",
+       "dash_power_rate = 1e308 is outside its valid range [0, 1] (m/cycle^2 per power)"},
+      {"player::player_types = 2000000000",
+       "player_types = 2000000000 is outside its valid range [1, 32767]"},
+  };
+  const std::string path =
+      ::testing::TempDir() + "/stormer_hang_" + std::to_string(getpid()) + ".conf";
+  for (const auto& c : cases) {
+    const std::string text = "# hostile\n" + c.line + "\n";
+    EXPECT_EQ(ConfError(text, "hang.conf"), "hang.conf:2: " + c.message);
+    {
+      std::ofstream out(path, std::ios::binary);
+      out << text;
+    }
+    try {
+      LoadPreset(path);
+      ADD_FAILURE() << "no error for " << c.line;
+    } catch (const ParamsError& e) {
+      EXPECT_EQ(std::string(e.what()), path + ":2: " + c.message);
+    }
+  }
+  std::remove(path.c_str());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -841,7 +909,7 @@ TEST(ParamsToConfTest, RoundTripsExactly) {
   p.ball_decay = 0.1 + 0.2;
   p.ball_size = 1.0 / 3.0;
   p.wind_dir = 5e-324;
-  p.stamina_max = 1.7976931348623157e308;
+  p.visible_distance = 1.7976931348623157e308;  // (a row that takes any finite value)
   p.stamina_capacity = -123456.78901234567;
   Params q;
   ApplyConf(ParamsToConf(p), "listing.conf", &q);

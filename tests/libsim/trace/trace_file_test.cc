@@ -270,7 +270,7 @@ TEST(TraceFileTest, ParametersOutsideTheirValidRangeAreErrors) {
   j["params"]["ball_speed_max"] = 0;
   EXPECT_EQ(ReadError("range.jsonl", Line(j)),
             "range.jsonl:1: episode 'tiny': params.ball_speed_max: bad value 0 (ball_speed_max = "
-            "0 is outside its valid range (0, inf) (m/cycle))");
+            "0 is outside its valid range [0.01, 100] (m/cycle))");
   j = Small();
   j["params"]["minpower"] = 50;
   j["params"]["maxpower"] = 10;
