@@ -10,7 +10,7 @@
 // form: None without a turn_neck formats as "" (a client that does nothing sends nothing, and ""
 // does not parse), and a dash with no active leg formats as "(dash)", which does not parse
 // either. Not a hot path: ParseCommand allocates. Error messages are one line: input text
-// they quote shows control characters as \xHH.
+// they quote shows control characters as \xHH and is cut to 40 characters (ClipText).
 #include "libsim/command.h"
 
 #include <cmath>
@@ -18,6 +18,8 @@
 #include <cstdlib>
 #include <initializer_list>
 #include <vector>
+
+#include "libsim/params.h"
 
 namespace stormer::sim {
 namespace {
@@ -34,22 +36,8 @@ bool IsSpace(char c) {
 }
 
 // Input text as it may appear inside a one-line error message: control characters (a line
-// break among them) as \xHH.
-std::string Printable(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f) {
-      static constexpr char kHex[] = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[u >> 4];
-      out += kHex[u & 0xf];
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
+// break among them) as \xHH, cut to at most 40 characters (ClipText, params.h).
+std::string Printable(std::string_view text) { return ClipText(text); }
 
 // Reads the S-expressions of `text` into *out; false with *error on unbalanced parentheses or
 // an atom outside any list.

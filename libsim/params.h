@@ -82,6 +82,12 @@ class ParamsError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Text read from a file (a value, a name, a command) as a one-line error message may quote it:
+/// control characters as \xHH, and text longer than 40 characters so written cut to its first
+/// 37 or fewer (never inside a UTF-8 sequence) followed by "...". Every libsim message that
+/// quotes file text goes through this, so that a 10 MB value gives a short message.
+std::string ClipText(std::string_view text);
+
 /// Sets one parameter from its conf-file text ("0.94", "true", "\"name\"").
 /// Returns false (params unchanged) with *error set for an unknown name, a bad value or a value
 /// outside the parameter's valid range ("name = value is outside its valid range [lo, hi]

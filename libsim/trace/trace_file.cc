@@ -1,5 +1,6 @@
 // Parsing and validating traces files (JSON Lines, shared/traces/README.md) and building the
-// simulator's parameters and start state from an episode; see trace_file.h.
+// simulator's parameters and start state from an episode; see trace_file.h. Messages quote the
+// file's text (names, keys, values, commands) through ClipText, so they stay short.
 #include "libsim/trace/trace_file.h"
 
 #include <cmath>
@@ -14,12 +15,12 @@ namespace {
 using nlohmann::json;
 
 // Reads typed fields out of one episode's JSON, failing with "FILE:LINE: [episode 'x': ]path:
-// what".
+// what" (the episode name and the keys of the path clipped).
 class Reader {
  public:
   Reader(std::string file, int line) : file_(std::move(file)), line_(line) {}
 
-  void set_episode(const std::string& name) { episode_ = name; }
+  void set_episode(const std::string& name) { episode_ = ClipText(name); }
 
   [[noreturn]] void Fail(const std::string& path, const std::string& what) const {
     std::string msg = file_ + ":" + std::to_string(line_) + ": ";
@@ -30,7 +31,7 @@ class Reader {
   }
 
   static std::string Join(const std::string& path, std::string_view key) {
-    return path.empty() ? std::string(key) : path + "." + std::string(key);
+    return path.empty() ? ClipText(key) : path + "." + ClipText(key);
   }
   static std::string Index(const std::string& path, size_t i) {
     return path + "[" + std::to_string(i) + "]";
@@ -96,11 +97,7 @@ class Reader {
     return v;
   }
 
-  static std::string Describe(const json& v) {
-    std::string s = v.dump();
-    if (s.size() > 40) s = s.substr(0, 37) + "...";
-    return s;
-  }
+  static std::string Describe(const json& v) { return ClipText(v.dump()); }
 
  private:
   std::string file_;
@@ -132,7 +129,7 @@ Side ReadSide(const Reader& r, const json& v, const std::string& path) {
   const std::string s = r.String(v, path);
   if (s == "l") return Side::kLeft;
   if (s == "r") return Side::kRight;
-  r.Fail(path, "expected \"l\" or \"r\", got \"" + s + "\"");
+  r.Fail(path, "expected \"l\" or \"r\", got \"" + ClipText(s) + "\"");
 }
 
 TracePlayer ReadPlayer(const Reader& r, const json& v, const std::string& path, bool with_state) {
@@ -214,7 +211,9 @@ void ReadStep(const Reader& r, const json& v, const std::string& path, size_t k,
   s.server_time = r.Int(r.Field(v, "server_time", path), Reader::Join(path, "server_time"));
   s.pmode = r.String(r.Field(v, "pmode", path), Reader::Join(path, "pmode"));
   const auto mode = ParsePlayMode(s.pmode);
-  if (!mode) r.Fail(Reader::Join(path, "pmode"), "unknown play mode \"" + s.pmode + "\"");
+  if (!mode) {
+    r.Fail(Reader::Join(path, "pmode"), "unknown play mode \"" + ClipText(s.pmode) + "\"");
+  }
   s.mode = *mode;
 
   const std::string cpath = Reader::Join(path, "commands");
@@ -234,7 +233,7 @@ void ReadStep(const Reader& r, const json& v, const std::string& path, size_t k,
     c.text = r.String(it.value(), kpath);
     std::string error;
     const auto cmd = ParseCommand(c.text, &error);
-    if (!cmd) r.Fail(kpath, "cannot parse command \"" + c.text + "\": " + error);
+    if (!cmd) r.Fail(kpath, "cannot parse command \"" + ClipText(c.text) + "\": " + error);
     c.command = *cmd;
     s.commands.push_back(std::move(c));
   }
@@ -403,8 +402,8 @@ std::vector<TraceEpisode> ReadTraceFile(const std::string& path) {
 Params ParamsFor(const TraceEpisode& episode) {
   Params params;
   for (const auto& [name, text] : episode.params) {
-    const std::string prefix =
-        episode.Where() + ": episode '" + episode.name + "': params." + name + ": ";
+    const std::string prefix = episode.Where() + ": episode '" + ClipText(episode.name) +
+                               "': params." + ClipText(name) + ": ";
     const ParamInfo* info = FindParam(name);
     if (info == nullptr) throw TraceError(prefix + "unknown server parameter");
     std::string value = text;
@@ -414,13 +413,14 @@ Params ParamsFor(const TraceEpisode& episode) {
     }
     std::string error;
     if (!SetParam(&params, name, value, &error)) {
-      throw TraceError(prefix + "bad value " + text + " (" + error + ")");
+      throw TraceError(prefix + "bad value " + ClipText(text) + " (" + error + ")");
     }
   }
   try {
     ValidateParams(params);  // the pairs that bound one range (min <= max)
   } catch (const ParamsError& e) {
-    throw TraceError(episode.Where() + ": episode '" + episode.name + "': params: " + e.what());
+    throw TraceError(episode.Where() + ": episode '" + ClipText(episode.name) +
+                     "': params: " + e.what());
   }
   return params;
 }

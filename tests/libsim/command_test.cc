@@ -201,6 +201,15 @@ TEST(ParseCommandTest, ErrorMessages) {
   EXPECT_EQ(ParseError("(tackle 10 maybe)"), "tackle: foul flag must be on, off, true or false");
 }
 
+// A 10 MB command (a traces file's) gives a short error: the text it quotes is cut.
+TEST(ParseCommandTest, HugeTextGivesAShortError) {
+  const std::string big(10u << 20, 'x');
+  EXPECT_EQ(ParseError("(" + big + " 1)"), "unknown command '" + std::string(37, 'x') + "...'");
+  EXPECT_EQ(ParseError("(kick 1" + big + " 0)"),
+            "kick: bad number '1" + std::string(36, 'x') + "...'");
+  EXPECT_LT(ParseError("(turn 1)" + big).size(), 100u);
+}
+
 TEST(ParseCommandTest, NullErrorPointerIsAllowed) {
   EXPECT_FALSE(ParseCommand("(fly 1)", nullptr).has_value());
   EXPECT_TRUE(ParseCommand("(turn 1)", nullptr).has_value());

@@ -701,6 +701,55 @@ TEST(ParamRangeTest, FormerHangValuesAreRefusedWhereTheyAreRead) {
   std::remove(path.c_str());
 }
 
+// A 10 MB value or name in a conf gives a message of bounded length that still names the file
+// and line: the text it quotes is cut (ClipText).
+TEST(ParamRangeTest, HugeValuesAndNamesGiveShortMessages) {
+  const std::string big(10u << 20, '7');
+  const std::string word(10u << 20, 'a');
+  const std::string texts[] = {
+      "server::ball_size = " + big,         // a real that overflows
+      "server::ball_size = 1" + big + "x",  // not a number
+      "server::ball_size = 11." + big,      // a real outside its range
+      "player::player_types = " + big,      // an int that overflows
+      "server::coach = " + word,            // not a boolean
+      "server::" + word + " = 1",           // an unknown name
+      word + "::ball_size = 1",             // an unknown group
+      "kick_rand = 0\n" + word + " : 3",    // the old syntax, on line 2
+      "server::game_log_dir = \"" + word,   // an unterminated string
+  };
+  for (const std::string& text : texts) {
+    const std::string msg = ConfError(text, "big.conf");
+    EXPECT_LT(msg.size(), 300u) << msg.substr(0, 300);
+    EXPECT_EQ(msg.rfind("big.conf:", 0), 0u) << msg.substr(0, 300);
+    EXPECT_EQ(msg.find('\n'), std::string::npos);
+  }
+  // In range after all: 0.777... (10 MB of digits) is a valid ball size.
+  EXPECT_EQ(ConfError("server::ball_size = 0." + big, "big.conf"), "");
+  std::string error;
+  Params p;
+  EXPECT_FALSE(SetParam(&p, word, "1", &error));
+  EXPECT_EQ(error, "unknown parameter '" + std::string(37, 'a') + "...'");
+  EXPECT_FALSE(SetParam(&p, "ball_decay", big, &error));
+  EXPECT_LT(error.size(), 300u);
+}
+
+TEST(ClipTextTest, KeepsShortTextCutsLongTextEscapesControls) {
+  EXPECT_EQ(ClipText(""), "");
+  EXPECT_EQ(ClipText("0.94"), "0.94");
+  EXPECT_EQ(ClipText(std::string(40, 'x')), std::string(40, 'x'));
+  EXPECT_EQ(ClipText(std::string(41, 'x')), std::string(37, 'x') + "...");
+  EXPECT_EQ(ClipText(std::string(10u << 20, 'x')), std::string(37, 'x') + "...");
+  EXPECT_EQ(ClipText(std::string("a\nb\x7f\0c", 6)), "a\\x0ab\\x7f\\x00c");
+  // Never cut inside a UTF-8 sequence or an escape.
+  EXPECT_EQ(ClipText(std::string(36, 'x') + "\xc3\xa9" + std::string(10, 'y')),
+            std::string(36, 'x') + "...");
+  EXPECT_EQ(ClipText(std::string(35, 'x') + "\xe2\x82\xac" + std::string(10, 'y')),
+            std::string(35, 'x') + "...");
+  EXPECT_EQ(ClipText(std::string(35, 'x') + "\n" + std::string(10, 'y')),
+            std::string(35, 'x') + "...");
+  EXPECT_EQ(ClipText(std::string(30, 'x') + "\xc3\xa9"), std::string(30, 'x') + "\xc3\xa9");
+}
+
 // ---------------------------------------------------------------------------------------------
 // Real server values (shared/traces/server_params.json, rcssserver 19.0.0).
 
