@@ -10,6 +10,7 @@
 // they quote (a value, a name) is cut by ClipText. ApplyConf works on a copy and assigns it only
 // when the whole text was accepted. Every value is checked against its valid range (the table's
 // last column) as it is set; the pairs of STORMER_PARAM_ORDER once the whole text was read.
+// ValidatePlayerType holds a PlayerType's fields to the ranges of their rows.
 #include "libsim/params.h"
 
 #include <algorithm>
@@ -312,6 +313,31 @@ std::string OrderError(const Params& params, const OrderPair& pair) {
          FormatReal(params.*(pair.upper)) + " (they bound one range)";
 }
 
+// A PlayerType field and the Params row whose valid range and unit it is held to.
+struct TypeField {
+  std::string_view name;
+  double PlayerType::*field;
+  std::string_view row;
+};
+
+constexpr TypeField kTypeFields[] = {
+    {"player_speed_max", &PlayerType::player_speed_max, "player_speed_max"},
+    {"stamina_inc_max", &PlayerType::stamina_inc_max, "stamina_inc_max"},
+    {"player_decay", &PlayerType::player_decay, "player_decay"},
+    {"inertia_moment", &PlayerType::inertia_moment, "inertia_moment"},
+    {"dash_power_rate", &PlayerType::dash_power_rate, "dash_power_rate"},
+    {"player_size", &PlayerType::player_size, "player_size"},
+    {"kickable_margin", &PlayerType::kickable_margin, "kickable_margin"},
+    {"kick_rand", &PlayerType::kick_rand, "kick_rand"},
+    {"extra_stamina", &PlayerType::extra_stamina, "extra_stamina"},
+    {"effort_max", &PlayerType::effort_max, "effort_init"},
+    {"effort_min", &PlayerType::effort_min, "effort_min"},
+    {"kick_power_rate", &PlayerType::kick_power_rate, "kick_power_rate"},
+    {"foul_detect_probability", &PlayerType::foul_detect_probability, "foul_detect_probability"},
+    {"catchable_area_l_stretch", &PlayerType::catchable_area_l_stretch,
+     "catchable_area_l_stretch_max"},
+};
+
 // The first problem of params as ValidateParams reports it, with the index of the entry (or
 // of the pair's entries) it is about; "" if none.
 std::string FirstProblem(const Params& params, std::vector<size_t>* entries_involved) {
@@ -490,6 +516,21 @@ PlayerType DefaultPlayerType(const Params& params) {
   t.foul_detect_probability = params.foul_detect_probability;
   t.catchable_area_l_stretch = 1.0;
   return t;
+}
+
+void ValidatePlayerType(const PlayerType& type) {
+  for (const TypeField& f : kTypeFields) {
+    const ParamInfo& row = FindEntry(f.row)->info;
+    const double v = type.*(f.field);
+    if (!std::isfinite(v) || !row.range.Contains(v)) {
+      throw ParamsError(RangeMessage(f.name, FormatReal(v), row.range, row.unit));
+    }
+  }
+  if (type.effort_min > type.effort_max) {
+    throw ParamsError("effort_min = " + FormatReal(type.effort_min) +
+                      " is greater than effort_max = " + FormatReal(type.effort_max) +
+                      " (they bound one range)");
+  }
 }
 
 const std::vector<ParamInfo>& ParamTable() {

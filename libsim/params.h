@@ -60,6 +60,13 @@ struct PlayerType {
 /// Heterogeneous type 0: the server defaults of Params.
 PlayerType DefaultPlayerType(const Params& params);
 
+/// Throws ParamsError (one line, no file) unless every field of `type` is finite and inside the
+/// valid range of its Params row (player_size's for player_size, effort_init's for effort_max,
+/// catchable_area_l_stretch_max's for catchable_area_l_stretch) and effort_min <= effort_max:
+/// "player_size = 1e+200 is outside its valid range [0.001, 10] (m)". For types read from files
+/// (trace files); DefaultPlayerType of valid Params always passes.
+void ValidatePlayerType(const PlayerType& type);
+
 /// Kind of a parameter, as in the table.
 enum class ParamKind { kReal, kInt, kBool, kString };
 

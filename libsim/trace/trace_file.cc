@@ -457,9 +457,15 @@ PlayerType PlayerTypeFor(const TraceEpisode& episode, const Params& params) {
     } else if (name == "catchable_area_l_stretch") {
       type.catchable_area_l_stretch = value;
     } else if (name != "id") {
-      throw TraceError(episode.Where() + ": episode '" + episode.name + "': player_type_0." + name +
-                       ": unknown player type field");
+      throw TraceError(episode.Where() + ": episode '" + ClipText(episode.name) +
+                       "': player_type_0." + ClipText(name) + ": unknown player type field");
     }
+  }
+  try {
+    ValidatePlayerType(type);  // every field inside its row's valid range
+  } catch (const ParamsError& e) {
+    throw TraceError(episode.Where() + ": episode '" + ClipText(episode.name) +
+                     "': player_type_0: " + e.what());
   }
   return type;
 }

@@ -137,7 +137,9 @@ std::vector<TraceEpisode> ReadTraceFile(const std::string& path);
 Params ParamsFor(const TraceEpisode& episode);
 
 /// Heterogeneous type 0 of the episode: DefaultPlayerType(params) overwritten by every
-/// "player_type_0" entry. An unknown field throws TraceError.
+/// "player_type_0" entry. An unknown field or a type that fails ValidatePlayerType (a value
+/// outside its row's valid range, player_type_0.player_size = 1e200) throws TraceError
+/// "FILE:LINE: ...".
 PlayerType PlayerTypeFor(const TraceEpisode& episode, const Params& params);
 
 /// Whether rcssserver ran its referee: not in coach mode unless coach_w_referee.

@@ -750,6 +750,67 @@ TEST(ClipTextTest, KeepsShortTextCutsLongTextEscapesControls) {
   EXPECT_EQ(ClipText(std::string(30, 'x') + "\xc3\xa9"), std::string(30, 'x') + "\xc3\xa9");
 }
 
+TEST(ValidatePlayerTypeTest, FieldsAreHeldToTheirRowsRanges) {
+  EXPECT_NO_THROW(ValidatePlayerType(DefaultPlayerType(Params{})));
+  EXPECT_NO_THROW(ValidatePlayerType(DefaultPlayerType(LoadPreset("paper"))));
+  // The extremes of rcssserver 19's 18 heterogeneous types for seed 190019
+  // (shared/traces/hetero/hetero-types.json, exact values), low and high.
+  PlayerType low = DefaultPlayerType(Params{});
+  low.player_decay = 0.31062332913834645;
+  low.inertia_moment = 2.7655832284586612;
+  low.dash_power_rate = 0.0051304505908756895;
+  low.stamina_inc_max = 42.2887402887;
+  low.kickable_margin = 0.6095494779368744;
+  low.effort_max = 0.8273302621928094;
+  low.effort_min = 0.42733026219280934;
+  low.kick_rand = 0.0;
+  EXPECT_NO_THROW(ValidatePlayerType(low));
+  PlayerType high = DefaultPlayerType(Params{});
+  high.player_decay = 0.4269460534519255;
+  high.inertia_moment = 5.6736513362981364;
+  high.dash_power_rate = 0.00645187661855;
+  high.stamina_inc_max = 50.21729645474586;
+  high.kickable_margin = 0.7909163045613468;
+  high.extra_stamina = 93.16743445179766;
+  high.catchable_area_l_stretch = 1.2768737532471346;
+  EXPECT_NO_THROW(ValidatePlayerType(high));
+
+  auto problem = [](const PlayerType& t) -> std::string {
+    try {
+      ValidatePlayerType(t);
+    } catch (const ParamsError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  PlayerType t;
+  t.player_size = 1e200;
+  EXPECT_EQ(problem(t),
+            "player_size = 9.9999999999999997e+199 is outside its valid range "
+            "[0.001, 10] (m)");
+  t = PlayerType{};
+  t.kickable_margin = 1e-300;
+  EXPECT_EQ(problem(t), "kickable_margin = 1e-300 is outside its valid range [0.01, 10] (m)");
+  t = PlayerType{};
+  t.effort_max = 1.5;  // held to effort_init's row
+  EXPECT_EQ(problem(t), "effort_max = 1.5 is outside its valid range [0, 1] (1)");
+  t = PlayerType{};
+  t.dash_power_rate = std::nan("");
+  EXPECT_EQ(problem(t),
+            "dash_power_rate = nan is outside its valid range [0, 1] "
+            "(m/cycle^2 per power)");
+  t = PlayerType{};
+  t.catchable_area_l_stretch = 2.5;
+  EXPECT_EQ(problem(t).rfind("catchable_area_l_stretch = 2.5 is outside its valid range [0, 2]", 0),
+            0u);
+  t = PlayerType{};
+  t.effort_min = 0.9;
+  t.effort_max = 0.8;
+  EXPECT_EQ(problem(t),
+            "effort_min = 0.90000000000000002 is greater than effort_max = "
+            "0.80000000000000004 (they bound one range)");
+}
+
 // ---------------------------------------------------------------------------------------------
 // Real server values (shared/traces/server_params.json, rcssserver 19.0.0).
 

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace stormer::sim::trace {
 namespace {
@@ -277,6 +278,86 @@ TEST(TraceFileTest, ParametersOutsideTheirValidRangeAreErrors) {
   EXPECT_EQ(ReadError("pair.jsonl", Line(j)),
             "pair.jsonl:1: episode 'tiny': params: minpower = 50 is greater than maxpower = 10 "
             "(they bound one range)");
+}
+
+// Values that once hung the tools are refused where the traces file is read, naming the file
+// and the line: in "params" and in "player_type_0" (whose values were not checked at all).
+TEST(TraceFileTest, FormerHangValuesAreRefusedNamingFileAndLine) {
+  const std::string ok = Line(Small());
+  const struct {
+    const char* group;
+    const char* name;
+    nlohmann::json value;
+    std::string message;
+  } cases[] = {
+      {"params", "ball_size", 1e308,
+       "params.ball_size: bad value 1e+308 (ball_size = 1e+308 is outside its valid range "
+       "[0.001, 10] (m))"},
+      {"params", "player_size", 1e200,
+       "params.player_size: bad value 9.9999999999999997e+199 (player_size = "
+       "9.9999999999999997e+199 is outside its valid range [0.001, 10] (m))"},
+      {"params", "kickable_margin", 1e-300,
+       "params.kickable_margin: bad value 1e-300 (kickable_margin = 1e-300 is outside its valid "
+       "range [0.01, 10] (m))"},
+      {"params", "dash_power_rate", 1e308,
+       "params.dash_power_rate: bad value 1e+308 (dash_power_rate = 1e+308 is outside its valid "
+       "range [0, 1] (m/cycle^2 per power))"},
+      {"params", "player_types", 2000000000,
+       "params.player_types: bad value 2000000000 (player_types = 2000000000 is outside its "
+       "valid range [1, 32767])"},
+      {"player_type_0", "player_size", 1e200,
+       "player_type_0: player_size = 9.9999999999999997e+199 is outside its valid range "
+       "[0.001, 10] (m)"},
+      {"player_type_0", "kickable_margin", 1e-300,
+       "player_type_0: kickable_margin = 1e-300 is outside its valid range [0.01, 10] (m)"},
+      {"player_type_0", "dash_power_rate", 1e308,
+       "player_type_0: dash_power_rate = 1e+308 is outside its valid range "
+       "[0, 1] (m/cycle^2 per power)"},
+  };
+  for (const auto& c : cases) {
+    nlohmann::json j = Small();
+    j[c.group][c.name] = c.value;
+    EXPECT_EQ(ReadError("hang.jsonl", ok + "\n" + Line(j) + "\n"),
+              "hang.jsonl:2: episode 'tiny': " + c.message);
+  }
+}
+
+// A 10 MB name, key, value or command in an episode gives a message of bounded length that
+// still names the file and line: the text it quotes is cut (ClipText).
+TEST(TraceFileTest, HugeTextGivesAShortMessage) {
+  const std::string big(10u << 20, 'x');
+  std::vector<nlohmann::json> cases;
+  auto add = [&](auto change) {
+    nlohmann::json j = Small();
+    change(j);
+    cases.push_back(std::move(j));
+  };
+  add([&](nlohmann::json& j) {
+    j["name"] = big;
+    j["steps"][0]["pmode"] = "nope";
+  });
+  add([&](nlohmann::json& j) { j["params"][big] = 1; });
+  add([&](nlohmann::json& j) { j["params"]["ball_decay"] = big; });
+  add([&](nlohmann::json& j) { j["player_type_0"][big] = 1; });
+  add([&](nlohmann::json& j) { j["steps"][0]["commands"]["l1"] = "(" + big + ")"; });
+  add([&](nlohmann::json& j) { j["steps"][0]["commands"][big] = "(turn 1)"; });
+  add([&](nlohmann::json& j) { j["steps"][0]["pmode"] = big; });
+  add([&](nlohmann::json& j) { j["initial"]["players"][0]["side"] = big; });
+  add([&](nlohmann::json& j) {
+    j["steps"][0]["ball"][big] = 1;
+    j["steps"][0]["ball"].erase("vel");
+  });
+  for (const nlohmann::json& j : cases) {
+    std::string msg;
+    try {
+      ParseEpisode(Line(j), "big.jsonl", 3);
+      ADD_FAILURE() << "no TraceError";
+    } catch (const TraceError& e) {
+      msg = e.what();
+    }
+    EXPECT_LT(msg.size(), 300u) << msg.substr(0, 300);
+    EXPECT_EQ(msg.rfind("big.jsonl:3: ", 0), 0u) << msg.substr(0, 300);
+  }
 }
 
 TEST(TraceFileTest, UnknownPlayerTypeFieldIsAnError) {
