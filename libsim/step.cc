@@ -239,14 +239,19 @@ bool kernels::CollidePosts(const Params& p, double radius, Rng* rng, Vec2* pos, 
     if (rel.R2() >= R * R) break;
     hit = true;
     double d = rel.R();
-    if (d <= 0.0) {
+    if (d <= 0.0 || !std::isfinite(R / d)) {  // on the centre (or too close to scale out from)
       double cs, sn;
       rng->UnitCircle(&cs, &sn);
       rel = {cs, sn};
       d = 1.0;
     }
     Vec2 out = c + rel * (R / d);
-    while ((out - c).R2() <= R * R) out = c + (out - c) * 1.01;
+    // Nudged out until strictly outside. |out - c| is R up to rounding, so one or two factors
+    // of 1.01 do; the guard bounds the loop for any input (kGoalPostRadius + the largest valid
+    // radius, 10.06 m, keeps R * R finite: params_table.h).
+    for (int nudge = 0; nudge < 64 && (out - c).R2() <= R * R; ++nudge) {
+      out = c + (out - c) * 1.01;
+    }
     *pos = out;
     if (vel->x != 0.0 || vel->y != 0.0) {
       const Vec2 n = (*pos - c) / (*pos - c).R();

@@ -398,6 +398,35 @@ TEST(StepTest, PostBounceIsElastic) {
   EXPECT_LT(s.ball.vel.x, 0.0);  // bounced back off the (52.44, 7.07) post
 }
 
+// Pushing an object out of a goal post finishes and stays finite for the largest sizes the
+// ranges allow, from anywhere inside the post circle: on its centre, a denormal distance from
+// it, just inside its edge, anywhere between. (With ball_size = 1e308 the squared radius was
+// infinite and the push-out loop never ended; such sizes are refused where they are read, and
+// the loop has a guard.)
+TEST(StepTest, PostPushOutFinishesForTheLargestValidSizes) {
+  Params p = Quiet();
+  p.ball_size = 10.0;
+  p.player_size = 10.0;
+  ASSERT_NO_THROW(ValidateParams(p));
+  const Vec2 post{kPitchHalfLength - kGoalPostRadius, 0.5 * p.goal_width + kGoalPostRadius};
+  const double r = kGoalPostRadius + 10.0;
+  const Vec2 offsets[] = {{0.0, 0.0},    {5e-324, 0.0},        {1e-310, -1e-310},
+                          {1e-300, 0.0}, {r * (1 - 1e-15), 0}, {0.0, -r * 0.999999},
+                          {-3.0, 2.0},   {7.0, -7.0}};
+  for (const bool noise : {false, true}) {
+    for (const Vec2 off : offsets) {
+      for (const Vec2 vel : {Vec2{0.0, 0.0}, Vec2{2.0, -1.0}, Vec2{-50.0, 80.0}}) {
+        WorldState s = OnePlayer(p, post + off + Vec2{-3.0, 1.0}, 0, post + off, vel);
+        for (int t = 0; t < 3; ++t) StepOne(p, &s, Command::Dash(100), {.noise = noise});
+        EXPECT_TRUE(std::isfinite(s.ball.pos.x) && std::isfinite(s.ball.pos.y))
+            << off.x << " " << off.y;
+        EXPECT_TRUE(std::isfinite(s.players[0].pos.x) && std::isfinite(s.players[0].pos.y))
+            << off.x << " " << off.y;
+      }
+    }
+  }
+}
+
 // ---- Determinism ------------------------------------------------------------------------
 
 std::vector<Command> RandomCommands(Rng* rng, const WorldState& s) {
