@@ -45,20 +45,24 @@ Vec2 ClearedPosition(Vec2 ball, Vec2 pos, double r, bool indirect, bool ball_at_
   if (ball_at_corner && std::fabs(q.x) > kPitchHalfLength && std::fabs(q.y) > kPitchHalfWidth) {
     q = mirror(q);
   }
-  if (indirect && std::fabs(q.x) > kPitchHalfLength) {
+  if (indirect && std::fabs(q.x) > kPitchHalfLength && q.x != ball.x) {
     const double tangent = (q.y - ball.y) / (q.x - ball.x);
     q.x = q.x > 0.0 ? kPitchHalfLength : -kPitchHalfLength;
     q.y = ball.y + tangent * (q.x - ball.x);
   }
-  // Slide along the clearing circle back onto the outer margin.
+  // Slide along the clearing circle back onto the outer margin. (A ball beyond the margin by
+  // more than r, which a fast ball can be, puts the player on the margin level with it: the
+  // cosine is clamped to [-1, 1] rather than giving acos a NaN.)
   if (std::fabs(q.x) > kMaxX) {
-    const double theta = std::acos(std::fmin(1.0, (kMaxX - std::fabs(ball.x)) / r));
+    const double theta =
+        std::acos(std::fmax(-1.0, std::fmin(1.0, (kMaxX - std::fabs(ball.x)) / r)));
     const double dy = std::fabs(r * std::sin(theta));
     q.x = q.x < 0.0 ? -kMaxX : kMaxX;
     q.y = ball.y + (q.y < ball.y ? -dy - 1e-5 : dy + 1e-5);
   }
   if (std::fabs(q.y) > kMaxY) {
-    const double theta = std::acos(std::fmin(1.0, (kMaxY - std::fabs(ball.y)) / r));
+    const double theta =
+        std::acos(std::fmax(-1.0, std::fmin(1.0, (kMaxY - std::fabs(ball.y)) / r)));
     const double dx = std::fabs(r * std::sin(theta));
     q.x = ball.x + (q.x < ball.x ? -dx - 1e-5 : dx + 1e-5);
     q.y = q.y < 0.0 ? -kMaxY : kMaxY;

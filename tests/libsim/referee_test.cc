@@ -554,6 +554,22 @@ TEST(RefereeTest, ClearPlayersFromBallPutsThemAtClearDistPlusSizePlus1em5) {
   EXPECT_EQ(s.ball.pos, (Vec2{10.0, 5.0}));
 }
 
+// A ball farther beyond the outer margin than the clearing radius (a fast ball can be, at the
+// largest valid ball_speed_max) puts a player to clear on the margin level with it, not at NaN.
+TEST(RefereeTest, ClearingFromABallFarBeyondTheMarginStaysFinite) {
+  const Params p = Quiet();
+  for (const Vec2 ball : {Vec2{90.0, 5.0}, Vec2{-90.0, -5.0}, Vec2{10.0, 70.0}}) {
+    WorldState s = World(p, ball);
+    s.mode = PlayMode::kFreeKickR;
+    const int a = s.AddPlayer(p, Side::kLeft, 1, ball + Vec2{-2.0, 1.0});
+    ClearPlayersFromBall(p, &s, Side::kLeft, 9.15);
+    const Vec2 q = s.players[a].pos;
+    ASSERT_TRUE(std::isfinite(q.x) && std::isfinite(q.y)) << ball.x << " " << ball.y;
+    EXPECT_LE(std::fabs(q.x), 57.5 + 1e-9);
+    EXPECT_LE(std::fabs(q.y), 39.0 + 1e-9);
+  }
+}
+
 TEST(RefereeTest, ClearingRadiusIsInclusive) {
   const Params p = Quiet();
   WorldState s = World(p, {0.0, 0.0});
