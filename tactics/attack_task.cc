@@ -72,6 +72,12 @@ void ValidateAttackSettings(const AttackSettings& s) {
 
 namespace {
 
+// 1 + d + ... + d^(t-1) for d_pow = d^t: the displacement, in units of the current velocity,
+// of t cycles with decay d (t itself for d = 1, where the closed form divides by zero).
+double DecaySum(double d_pow, double d, int t) {
+  return d == 1.0 ? static_cast<double>(t) : (1.0 - d_pow) / (1.0 - d);
+}
+
 bool InsidePitch(sim::Vec2 p, double margin) {
   return std::fabs(p.x) < sim::kPitchHalfLength - margin &&
          std::fabs(p.y) < sim::kPitchHalfWidth - margin;
@@ -144,9 +150,9 @@ Reach EarliestReach(const sim::Params& params, const sim::WorldState& w, int pla
   double ball_decay_pow = 1.0, player_decay_pow = 1.0;
   sim::Vec2 ball = w.ball.pos;
   for (int t = 0; t <= horizon; ++t) {
-    const double ball_shift = (1.0 - ball_decay_pow) / (1.0 - params.ball_decay);
+    const double ball_shift = DecaySum(ball_decay_pow, params.ball_decay, t);
     ball = w.ball.pos + w.ball.vel * ball_shift;
-    const double drift_shift = (1.0 - player_decay_pow) / (1.0 - p.type.player_decay);
+    const double drift_shift = DecaySum(player_decay_pow, p.type.player_decay, t);
     const sim::Vec2 from = p.pos + p.vel * drift_shift;
     const sim::Vec2 to_ball = ball - p.pos;
     const bool needs_turn = to_ball.R() > radius &&
