@@ -2,6 +2,8 @@
 #include "libsim/scenario.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace stormer::sim {
 
@@ -14,8 +16,17 @@ WorldState Make1v0World(const Params& params, uint64_t seed) {
 }
 
 WorldState Make2v2World(const Params& params, uint64_t seed) {
+  // The draws do not depend on params, and most pass the rejection test below: the cap (that of
+  // the start samplers, skills/common/start_sampler.h) only bounds the loop.
+  constexpr int kMaxDraws = 100000;
   Rng draw(seed, 0x2B2);
-  for (;;) {
+  for (int tries = 0;; ++tries) {
+    if (tries == kMaxDraws) {
+      throw std::runtime_error("2v2 world start sampler: no start state in " +
+                               std::to_string(kMaxDraws) +
+                               " draws (players at least 2 m apart, only attacker 1 within 2 m "
+                               "of the ball)");
+    }
     WorldState s = MakeWorld(params, seed);
     const Vec2 a1{draw.Uniform(20.0, 30.0), draw.Uniform(-10.0, 10.0)};
     const double body = draw.Uniform(-kPi / 4, kPi / 4);

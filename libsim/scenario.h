@@ -15,7 +15,8 @@ namespace stormer::sim {
 WorldState Make1v0World(const Params& params, uint64_t seed);
 
 /// Two left attackers and two right defenders around the ball in the right half, positions
-/// drawn from the seed (attacker 1 has the ball 0.6 m in front of him).
+/// drawn from the seed (attacker 1 has the ball 0.6 m in front of him), redrawn until every two
+/// players are 2 m apart (a bounded number of draws; std::runtime_error beyond it).
 WorldState Make2v2World(const Params& params, uint64_t seed);
 
 /// Two full teams for long games (soak runs, benchmarks): each a goalie (unum 1, goalie set) in

@@ -6,6 +6,7 @@
 
 #include "librl/text.h"
 #include "libsim/rng.h"
+#include "skills/common/start_sampler.h"
 
 namespace stormer::tactics {
 
@@ -89,7 +90,16 @@ sim::WorldState SampleAttackStart(const sim::Params& params, const AttackSetting
                                   uint64_t draw_seed, uint64_t noise_seed) {
   ValidateAttackSettings(s);
   sim::Rng draw(draw_seed, 0xA77AC);
-  for (;;) {
+  for (int tries = 0;; ++tries) {
+    if (tries == skills::kMaxStartDraws) {
+      skills::ThrowNoStartState(
+          "attack", "start state",
+          "every player inside the pitch, attacker 2 in the attacking half, players at least "
+          "min_separation = " +
+              skills::StartNumber(s.min_separation) +
+              " m apart and defenders at least def_ball_min_dist = " +
+              skills::StartNumber(s.def_ball_min_dist) + " m from the ball");
+    }
     sim::WorldState w = sim::MakeWorld(params, noise_seed);
     // Attacker 1 and the ball.
     const double d1 = draw.Uniform(s.a1_goal_dist_min, s.a1_goal_dist_max);

@@ -73,7 +73,9 @@ void ValidateAttackSettings(const AttackSettings& settings);
 inline constexpr sim::Vec2 kAttackGoal{sim::kPitchHalfLength, 0.0};
 
 /// A start state (METHODS.md §3.4) drawn from `draw_seed`; the world's own RNG (the simulator
-/// noise) is seeded with `noise_seed`. Deterministic in both seeds.
+/// noise) is seeded with `noise_seed`. Deterministic in both seeds. Throws
+/// std::invalid_argument for invalid settings, and skills::StartStateError if
+/// skills::kMaxStartDraws draws give no placement that passes the rejection tests.
 sim::WorldState SampleAttackStart(const sim::Params& params, const AttackSettings& settings,
                                   uint64_t draw_seed, uint64_t noise_seed);
 

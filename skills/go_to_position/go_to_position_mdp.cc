@@ -9,6 +9,7 @@
 #include "libsim/step.h"
 #include "skills/common/move_world.h"
 #include "skills/common/noise_quadrature.h"
+#include "skills/common/start_sampler.h"
 
 namespace stormer::skills {
 namespace {
@@ -34,7 +35,14 @@ GoToPositionState GoToPositionMdp::Reset(uint64_t seed) const {
   rl::Rng rng(seed, kResetStream);
   const GoToPositionMdpSettings& c = settings_;
   double dist = rng.Uniform(0.0, c.start_max_distance);
-  while (dist <= c.tolerance) dist = rng.Uniform(0.0, c.start_max_distance);
+  for (int draw = 1; dist <= c.tolerance; ++draw) {
+    if (draw == kMaxStartDraws) {
+      ThrowNoStartState("go-to-position", "target distance",
+                        "U[0, start_max_distance = " + StartNumber(c.start_max_distance) +
+                            "] m must exceed tolerance = " + StartNumber(c.tolerance) + " m");
+    }
+    dist = rng.Uniform(0.0, c.start_max_distance);
+  }
   const double body = rng.Uniform(-sim::kPi, sim::kPi);
   sim::Vec2 vel;
   for (;;) {

@@ -98,7 +98,9 @@ class GoToPositionMdp {
 
   GoToPositionMdp(const sim::Params& params, const GoToPositionMdpSettings& settings = {});
 
-  /// A start state from the sampler of the file comment; a pure function of seed.
+  /// A start state from the sampler of the file comment; a pure function of seed. Throws
+  /// StartStateError (start_sampler.h) if kMaxStartDraws target distances are all within the
+  /// tolerance (start_max_distance <= tolerance).
   State Reset(uint64_t seed) const;
   int NumActions() const { return kGoToPositionNumActions; }
   sim::Command ActionCommand(const State&, int action) const {

@@ -9,6 +9,7 @@
 #include "libsim/step.h"
 #include "skills/common/move_world.h"
 #include "skills/common/noise_quadrature.h"
+#include "skills/common/start_sampler.h"
 #include "skills/kick/kick_mdp.h"
 
 namespace stormer::skills {
@@ -38,7 +39,19 @@ HoldBallState HoldBallMdp::Reset(uint64_t seed) const {
   s.opponent = StartPlayer(params_, sim::Side::kRight, rng.Uniform(-sim::kPi, sim::kPi));
   const sim::PlayerType& type = s.player.type;
   const double touch = type.player_size + params_.ball_size;
-  for (;;) {
+  for (int draw = 0;; ++draw) {
+    if (draw == kMaxStartDraws) {
+      ThrowNoStartState("hold-ball", "start state",
+                        "the ball within [" + StartNumber(settings_.start_rel_dist_min) + ", " +
+                            StartNumber(settings_.start_rel_dist_max) +
+                            "] x kickable_margin = " + StartNumber(type.kickable_margin) +
+                            " m of the holder's touching distance " + StartNumber(touch) +
+                            " m must lie farther than the opponent's kickable radius " +
+                            StartNumber(KickableRadius(s.opponent)) + " m + start_opp_clearance " +
+                            StartNumber(settings_.start_opp_clearance) + " m from an opponent " +
+                            StartNumber(settings_.start_opp_dist_min) + " to " +
+                            StartNumber(settings_.start_opp_dist_max) + " m away");
+    }
     const double rel = rng.Uniform(settings_.start_rel_dist_min, settings_.start_rel_dist_max);
     s.ball.pos =
         sim::Vec2::Polar(touch + rel * type.kickable_margin, rng.Uniform(-sim::kPi, sim::kPi));

@@ -92,6 +92,10 @@ class HoldBallMdp {
 
   HoldBallMdp(const sim::Params& params, const HoldBallMdpSettings& settings);
 
+  /// A start state (the settings' start_* ranges; ball and opponent redrawn together until the
+  /// ball is clear of the opponent's reach); a pure function of seed. Throws StartStateError
+  /// (start_sampler.h) after kMaxStartDraws draws without one (e.g. a kickable_margin so large
+  /// that the opponent always reaches the ball).
   State Reset(uint64_t seed) const;
   int NumActions() const {
     return kHoldBallGridActions + (settings_.dashes ? 2 : 0) +

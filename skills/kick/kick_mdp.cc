@@ -13,6 +13,7 @@
 #include "libsim/step.h"
 #include "skills/common/move_world.h"
 #include "skills/common/noise_quadrature.h"
+#include "skills/common/start_sampler.h"
 
 namespace stormer::skills {
 namespace {
@@ -116,7 +117,16 @@ KickState KickMdp::Reset(uint64_t seed) const {
   const double rel = rng.Uniform(settings_.body_rel_dist, settings_.lost_rel_dist);
   const double angle = rng.Uniform(-sim::kPi, sim::kPi);
   s.ball.pos = sim::Vec2::Polar(touch + rel * type.kickable_margin, body + angle);
-  for (;;) {
+  for (int draw = 0;; ++draw) {
+    if (draw == kMaxStartDraws) {
+      ThrowNoStartState(
+          "kick", "start state",
+          "the ball, up to start_ball_speed = " + StartNumber(settings_.start_ball_speed) +
+              " m/cycle fast, must stay within [" + StartNumber(settings_.body_rel_dist) + ", " +
+              StartNumber(settings_.lost_rel_dist) +
+              "] x kickable_margin = " + StartNumber(type.kickable_margin) +
+              " m of the touching distance " + StartNumber(touch) + " m next cycle");
+    }
     const sim::Vec2 v{rng.Uniform(-1.0, 1.0), rng.Uniform(-1.0, 1.0)};
     if (v.R2() > 1.0) continue;
     s.ball.vel = v * settings_.start_ball_speed;

@@ -116,7 +116,9 @@ class KickMdp {
   /// A start state from the METHODS.md §1.2 sampler: ball uniform in the kickable ring
   /// (relative distance U[0.1, 1.0], uniform angle), relative velocity uniform in a disc of
   /// radius start_ball_speed (redrawn until the ball is still in the ring next cycle), player at
-  /// rest at the origin, body angle relative to the target uniform.
+  /// rest at the origin, body angle relative to the target uniform. Throws StartStateError
+  /// (start_sampler.h) if kMaxStartDraws velocities leave the ring (a kickable_margin too thin
+  /// for start_ball_speed).
   State Reset(uint64_t seed) const;
 
   int NumActions() const {
