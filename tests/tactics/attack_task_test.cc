@@ -162,6 +162,20 @@ TEST(Defender, EarliestReachMatchesARealRun) {
   }
 }
 
+// At decays of 1 (the top of their ranges: no friction) the ball rolls on by its velocity every
+// cycle; the predicted point is that roll, finite, where the closed-form sum was 0 / 0.
+TEST(Defender, EarliestReachWithoutFriction) {
+  sim::Params p = V19();
+  p.ball_decay = 1.0;
+  p.player_decay = 1.0;
+  sim::WorldState w = Scene(p, {0, 10}, {0, -10}, {{10.0, 0.0}}, {0.0, 0.0}, {0.5, 0.0});
+  const Reach r = EarliestReach(p, w, 2, 100.0, 10.0, 60);
+  EXPECT_TRUE(std::isfinite(r.point.x) && std::isfinite(r.point.y));
+  EXPECT_LE(r.cycles, 60);
+  EXPECT_DOUBLE_EQ(r.point.x, 0.5 * r.cycles);
+  EXPECT_DOUBLE_EQ(r.point.y, 0.0);
+}
+
 TEST(Defender, TurnsTowardsTheBallThenRuns) {
   const sim::Params p = V19();
   const AttackSettings s = Settings(1);
