@@ -11,6 +11,7 @@
 #include "tactics/attack_episode.h"
 #include "tactics/attack_eval.h"
 #include "tactics/attack_observation.h"
+#include "tests/skills/common/sampler_corners.h"
 
 namespace stormer::tactics {
 namespace {
@@ -319,6 +320,45 @@ TEST(AttackEval, IsIdenticalForAnyThreadCount) {
     EXPECT_EQ(one.episodes[i].cycles, two.episodes[i].cycles) << i;
   }
   EXPECT_EQ(one.summary, two.summary);
+}
+
+// The start sampler finishes at every corner of the parameter ranges, 2v1 and 2v2, with finite
+// starts (its draws do not depend on the parameters).
+TEST(AttackTaskTest, StartSamplerFinishesAtEveryParameterCorner) {
+  for (int defenders : {1, 2}) {
+    const AttackSettings s = Settings(defenders);
+    const std::vector<std::string> threw = skills::testing::SampleAtEveryCorner(
+        "attack", [](const sim::Params& p) { return p; },
+        [&](const sim::Params& p, uint64_t seed) { return SampleAttackStart(p, s, seed, seed); },
+        [](const sim::WorldState& w) {
+          bool ok = skills::testing::Finite(w.ball);
+          for (int i = 0; i < w.num_players; ++i) ok = ok && skills::testing::Finite(w.players[i]);
+          return ok;
+        },
+        /*starts=*/50);
+    EXPECT_TRUE(threw.empty()) << threw.front();
+  }
+}
+
+// Valid settings that no placement can meet (defenders a few metres from the ball on the line to
+// the goal, but at least 10 m from it) end the sampler with its one-line error instead of an
+// endless loop.
+TEST(AttackTaskTest, StartSamplerGivesUpOnSettingsNoPlacementMeets) {
+  AttackSettings s = Settings(2);
+  s.def_fraction_min = 0.05;
+  s.def_fraction_max = 0.05;
+  s.def_offset_max = 0.0;
+  s.def_ball_min_dist = 10.0;
+  ASSERT_NO_THROW(ValidateAttackSettings(s));
+  try {
+    SampleAttackStart(V19(), s, 1, 1);
+    ADD_FAILURE() << "no StartStateError";
+  } catch (const skills::StartStateError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "attack start sampler: no start state in 100000 draws (every player inside the "
+              "pitch, attacker 2 in the attacking half, players at least min_separation = 2 m "
+              "apart and defenders at least def_ball_min_dist = 10 m from the ball)");
+  }
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "librl/mdp_check.h"
 #include "libsim/geometry.h"
+#include "tests/skills/common/sampler_corners.h"
 
 namespace stormer::skills {
 namespace {
@@ -134,6 +135,20 @@ TEST(DribbleMdpTest, MirroredStatesHaveTheSameFeatures) {
   }
   EXPECT_EQ(mdp.FeatureNames().size(), 8u);
   EXPECT_EQ(mdp.InputScales().size(), 8u);
+}
+
+// The start sampler (the test sets' and training's broad one) finishes at every corner of the
+// parameter ranges with finite starts.
+TEST(DribbleMdpTest, StartSamplerFinishesAtEveryParameterCorner) {
+  for (bool broad : {false, true}) {
+    DribbleMdpSettings settings;
+    settings.start_broad = broad;
+    const std::vector<std::string> threw = testing::SampleAtEveryCorner(
+        "dribble", [&](const sim::Params& p) { return DribbleMdp(p, settings); },
+        [](const DribbleMdp& mdp, uint64_t seed) { return mdp.Reset(seed); },
+        [](const DribbleState& s) { return testing::Finite(s.ball) && testing::Finite(s.player); });
+    EXPECT_TRUE(threw.empty()) << threw.front();
+  }
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "librl/mdp_check.h"
 #include "libsim/geometry.h"
 #include "skills/common/move_eval.h"
+#include "tests/skills/common/sampler_corners.h"
 
 namespace stormer::skills {
 namespace {
@@ -167,6 +168,35 @@ TEST(GoToPositionMdpTest, ModelSuccessorsPriceTheCollisionRisk) {
   rl::Rng rng(1);
   mdp.Step(close, 76, &rng, &next);
   EXPECT_EQ(next.failure_risk, 0.0);
+}
+
+// The start sampler finishes at every corner of the parameter ranges (its draws do not depend
+// on the parameters).
+TEST(GoToPositionMdpTest, StartSamplerFinishesAtEveryParameterCorner) {
+  const std::vector<std::string> threw = testing::SampleAtEveryCorner(
+      "go-to-position", [](const sim::Params& p) { return GoToPositionMdp(p); },
+      [](const GoToPositionMdp& mdp, uint64_t seed) { return mdp.Reset(seed); },
+      [](const GoToPositionState& s) {
+        return testing::Finite(s.player) && testing::Finite(s.opponent) &&
+               testing::Finite(s.target);
+      });
+  EXPECT_TRUE(threw.empty()) << threw.front();
+}
+
+// Settings that leave no target distance beyond the tolerance end the sampler with its one-line
+// error instead of an endless loop.
+TEST(GoToPositionMdpTest, StartSamplerGivesUpWhenNoTargetIsFartherThanTheTolerance) {
+  GoToPositionMdpSettings s;
+  s.tolerance = s.start_max_distance;
+  const GoToPositionMdp mdp(sim::Params{}, s);
+  try {
+    mdp.Reset(1);
+    ADD_FAILURE() << "no StartStateError";
+  } catch (const StartStateError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "go-to-position start sampler: no target distance in 100000 draws (U[0, "
+              "start_max_distance = 8] m must exceed tolerance = 8 m)");
+  }
 }
 
 }  // namespace

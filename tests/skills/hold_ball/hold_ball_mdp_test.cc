@@ -13,6 +13,7 @@
 #include "libsim/geometry.h"
 #include "libsim/step.h"
 #include "skills/hold_ball/chaser.h"
+#include "tests/skills/common/sampler_corners.h"
 
 namespace stormer::skills {
 namespace {
@@ -223,6 +224,38 @@ TEST(HoldBallMdpTest, FailureRiskMatchesMonteCarlo) {
   // A ball at rest well inside: no risk.
   mdp.Apply(Make(mdp, {0.5, 0.0}, {0, 0}, {4.0, 0.0}), sim::Command::Turn(0.0), false, 0, &model);
   EXPECT_EQ(mdp.FailureRisk(model), 0.0);
+}
+
+// The start sampler finishes at every corner of the parameter ranges. It could give up only
+// where the opponent's reach (player_size + ball_size + kickable_margin) covered the holder's
+// whole kickable ring from 2-5 m away, which not even the largest sizes and margin do.
+TEST(HoldBallMdpTest, StartSamplerFinishesAtEveryParameterCorner) {
+  const std::vector<std::string> threw = testing::SampleAtEveryCorner(
+      "hold-ball", [](const sim::Params& p) { return HoldBallMdp(p, HoldBallMdpSettings{}); },
+      [](const HoldBallMdp& mdp, uint64_t seed) { return mdp.Reset(seed); },
+      [](const HoldBallState& s) {
+        return testing::Finite(s.ball) && testing::Finite(s.player) && testing::Finite(s.opponent);
+      });
+  EXPECT_TRUE(threw.empty()) << threw.front();
+}
+
+// Settings under which the opponent reaches every ball the holder could have (a clearance
+// beyond any distance the start ranges give) end the sampler with its one-line error instead
+// of an endless loop.
+TEST(HoldBallMdpTest, StartSamplerGivesUpWhenTheOpponentReachesEveryBall) {
+  HoldBallMdpSettings settings;
+  settings.start_opp_clearance = 20.0;
+  const HoldBallMdp mdp(sim::Params{}, settings);
+  try {
+    mdp.Reset(1);
+    ADD_FAILURE() << "no StartStateError";
+  } catch (const StartStateError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "hold-ball start sampler: no start state in 100000 draws (the ball within [0.1, "
+              "0.9] x kickable_margin = 0.7 m of the holder's touching distance 0.385 m must "
+              "lie farther than the opponent's kickable radius 1.085 m + start_opp_clearance "
+              "20 m from an opponent 2 to 5 m away)");
+  }
 }
 
 }  // namespace

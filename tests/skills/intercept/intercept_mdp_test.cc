@@ -9,6 +9,7 @@
 #include "librl/mdp_check.h"
 #include "libsim/geometry.h"
 #include "skills/common/move_eval.h"
+#include "tests/skills/common/sampler_corners.h"
 
 namespace stormer::skills {
 namespace {
@@ -223,6 +224,15 @@ TEST(InterceptMdpTest, ValueBoundFollowsTheAnalyticIntercept) {
   InterceptMdpSettings short_horizon = on;
   short_horizon.bound_max_cycles = 5;
   EXPECT_EQ(InterceptMdp(sim::Params{}, short_horizon).ValueBound(s), 1.0);
+}
+
+// The start sampler finishes at every corner of the parameter ranges with finite starts.
+TEST(InterceptMdpTest, StartSamplerFinishesAtEveryParameterCorner) {
+  const std::vector<std::string> threw = testing::SampleAtEveryCorner(
+      "intercept", [](const sim::Params& p) { return InterceptMdp(p, InterceptMdpSettings{}); },
+      [](const InterceptMdp& mdp, uint64_t seed) { return mdp.Reset(seed); },
+      [](const InterceptState& s) { return testing::Finite(s.ball) && testing::Finite(s.player); });
+  EXPECT_TRUE(threw.empty()) << threw.front();
 }
 
 }  // namespace

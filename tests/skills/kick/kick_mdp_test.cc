@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "librl/mdp_check.h"
+#include "tests/skills/common/sampler_corners.h"
 
 namespace stormer::skills {
 namespace {
@@ -330,6 +331,34 @@ TEST(KickMdpTest, SpeedClasses) {
   EXPECT_EQ(KickSpeedClass(2.9), 3);
   EXPECT_EQ(KickSpeedClass(5.0), 3);
   EXPECT_EQ(KickTaskName(2), "kick-2.5");
+}
+
+// The start sampler finishes at every corner of the parameter ranges, and never gives up there:
+// a kickable_margin of at least 0.01 m leaves the ring room for the draws.
+TEST(KickMdpTest, StartSamplerFinishesAtEveryParameterCorner) {
+  const std::vector<std::string> threw = testing::SampleAtEveryCorner(
+      "kick", [](const sim::Params& p) { return KickMdp(p, KickMdpSettings{}); },
+      [](const KickMdp& mdp, uint64_t seed) { return mdp.Reset(seed); },
+      [](const KickState& s) { return testing::Finite(s.ball) && testing::Finite(s.player); });
+  EXPECT_TRUE(threw.empty()) << threw.front();
+}
+
+// A ring too thin for any draw (kickable_margin = 1e-300: refused in Params that are read or
+// validated, but code can set it) ends the sampler with its one-line error after a bounded number
+// of draws instead of the endless retry loop it once was.
+TEST(KickMdpTest, StartSamplerGivesUpOnARingTooThin) {
+  sim::Params p;
+  p.kickable_margin = 1e-300;
+  const KickMdp mdp(p, KickMdpSettings{});
+  try {
+    mdp.Reset(1);
+    ADD_FAILURE() << "no StartStateError";
+  } catch (const StartStateError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "kick start sampler: no start state in 100000 draws (the ball, up to "
+              "start_ball_speed = 0.6 m/cycle fast, must stay within [0.1, 1] x kickable_margin "
+              "= 1e-300 m of the touching distance 0.385 m next cycle)");
+  }
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "librl/mdp_check.h"
 #include "libsim/geometry.h"
 #include "skills/common/move_eval.h"
+#include "tests/skills/common/sampler_corners.h"
 
 namespace stormer::skills {
 namespace {
@@ -234,6 +235,15 @@ TEST(StopBallMdpTest, ShortcutIsAModelSuccess) {
   EXPECT_LE(cost, 1.0);
   // Too fast to stop in one kick, passing by: no shortcut.
   EXPECT_FALSE(mdp.Shortcut(Make(mdp, {0.0, 1.0}, {-2.7, 0.0}, sim::kPi), &cost).has_value());
+}
+
+// The start sampler finishes at every corner of the parameter ranges with finite starts.
+TEST(StopBallMdpTest, StartSamplerFinishesAtEveryParameterCorner) {
+  const std::vector<std::string> threw = testing::SampleAtEveryCorner(
+      "stop-ball", [](const sim::Params& p) { return StopBallMdp(p, StopBallMdpSettings{}); },
+      [](const StopBallMdp& mdp, uint64_t seed) { return mdp.Reset(seed); },
+      [](const StopBallState& s) { return testing::Finite(s.ball) && testing::Finite(s.player); });
+  EXPECT_TRUE(threw.empty()) << threw.front();
 }
 
 }  // namespace
