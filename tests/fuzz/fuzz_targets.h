@@ -37,6 +37,13 @@ inline void CheckOneLineError(std::string_view message, std::string_view prefix)
         "error message spans several lines: " + std::string(message));
 }
 
+/// Checks that an error message quoting the input stays short (the parsers cut what they quote),
+/// whatever the size of the input.
+inline void CheckShortError(std::string_view message) {
+  Check(message.size() <= 1000, "error message of " + std::to_string(message.size()) +
+                                    " characters: " + std::string(message.substr(0, 200)) + "...");
+}
+
 /// ApplyConf on the text (libsim/params.h); ParamsError is documented.
 void FuzzConf(std::string_view data);
 /// DecodeNetFile (librl/net_file.h); FileError is documented. First byte even: the rest is the
