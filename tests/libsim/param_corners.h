@@ -5,6 +5,8 @@
 // STORMER_PARAM_ORDER pair out of order, the pair's other row moves to the same value.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -57,9 +59,7 @@ inline std::vector<ParamCorner> ParamCorners() {
       const std::string text = RangeEndText(info, hi);
       c.label = std::string(info.name) + " = " + text;
       std::string error;
-      if (!SetParam(&c.params, info.name, text, &error)) {
-        c.label += " (not settable: " + error + ")";  // the tests fail on ValidateParams
-      }
+      EXPECT_TRUE(SetParam(&c.params, info.name, text, &error)) << c.label << ": " << error;
       // Only the row just set differs from the (ordered) defaults, so a pair out of order has
       // it as one of its two rows: the other one follows it.
       for (const Pair& pair : kPairs) {
