@@ -60,6 +60,13 @@ struct PlayerType {
 /// Heterogeneous type 0: the server defaults of Params.
 PlayerType DefaultPlayerType(const Params& params);
 
+/// Throws ParamsError (one line, no file) unless every field of `type` is finite and inside the
+/// valid range of its Params row (player_size's for player_size, effort_init's for effort_max,
+/// catchable_area_l_stretch_max's for catchable_area_l_stretch) and effort_min <= effort_max:
+/// "player_size = 1e+200 is outside its valid range [0.001, 10] (m)". For types read from files
+/// (trace files); DefaultPlayerType of valid Params always passes.
+void ValidatePlayerType(const PlayerType& type);
+
 /// Kind of a parameter, as in the table.
 enum class ParamKind { kReal, kInt, kBool, kString };
 
@@ -81,6 +88,12 @@ class ParamsError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// Text read from a file (a value, a name, a command) as a one-line error message may quote it:
+/// control characters as \xHH, and text longer than 40 characters so written cut to its first
+/// 37 or fewer (never inside a UTF-8 sequence) followed by "...". Every libsim message that
+/// quotes file text goes through this, so that a 10 MB value gives a short message.
+std::string ClipText(std::string_view text);
 
 /// Sets one parameter from its conf-file text ("0.94", "true", "\"name\"").
 /// Returns false (params unchanged) with *error set for an unknown name, a bad value or a value
