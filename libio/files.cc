@@ -90,15 +90,35 @@ std::string_view SkipUtf8Bom(std::string_view text) {
 }
 
 std::string Clip(std::string_view text, size_t max_chars) {
+  const size_t keep = max_chars > 3 ? max_chars - 3 : 0;  // a cut text keeps this much, then "..."
   std::string out;
-  const bool cut = text.size() > max_chars;
-  const size_t keep = cut ? (max_chars > 3 ? max_chars - 3 : 0) : text.size();
-  out.reserve(keep + 32);
-  for (size_t i = 0; i < keep; ++i) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    out.push_back(c < 32 || c == 127 ? '?' : static_cast<char>(c));
+  size_t cut = 0;  // the longest prefix of out ending at a character boundary, <= keep
+  for (size_t i = 0; i < text.size();) {
+    const auto u = static_cast<unsigned char>(text[i]);
+    if (u < 0x20 || u == 0x7f) {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[u >> 4];
+      out += kHex[u & 0xf];
+      ++i;
+    } else {
+      // A byte with the UTF-8 continuation bytes that follow it (at most 3).
+      size_t n = 1;
+      if (u >= 0xC0) {
+        while (n < 4 && i + n < text.size() &&
+               (static_cast<unsigned char>(text[i + n]) & 0xC0) == 0x80) {
+          ++n;
+        }
+      }
+      out.append(text.substr(i, n));
+      i += n;
+    }
+    if (out.size() <= keep) cut = out.size();
+    if (out.size() > max_chars) {
+      out.resize(cut);
+      return out + "...";
+    }
   }
-  if (cut) out += "... (" + std::to_string(text.size() - keep) + " more bytes)";
   return out;
 }
 

@@ -36,9 +36,10 @@ std::string ReadFile(const std::string& path, size_t max_bytes);
 /// *text* without a leading UTF-8 byte-order mark (EF BB BF), if it has one.
 std::string_view SkipUtf8Bom(std::string_view text);
 
-/// *text* cut for quoting in a one-line message: at most *max_chars* characters (the cut ones
-/// replaced by "..." and the count of bytes left out), control characters shown as '?'.
-std::string Clip(std::string_view text, size_t max_chars = 60);
+/// *text* made safe and short for quoting in a one-line message: control bytes escaped as \xNN,
+/// and a text longer than *max_chars* bytes cut at a UTF-8 character boundary to at most
+/// max_chars - 3 bytes followed by "..." (so a conf's 10 MB value gives 40 characters).
+std::string Clip(std::string_view text, size_t max_chars = 40);
 
 /// What the file-system object *mode* (a stat st_mode) is, for messages: "a directory", "a
 /// character device", "a named pipe (FIFO)", ... ("a regular file" for one).

@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "libio/files.h"
 #include "librl/text.h"
 
 namespace stormer::rl {
@@ -70,10 +71,8 @@ struct Setting {
 template <typename S>
 using SettingsTable = std::vector<Setting<S>>;
 
-// Text of a value for messages: at most 40 characters.
-inline std::string Clip(const std::string& text) {
-  return text.size() <= 40 ? text : text.substr(0, 37) + "...";
-}
+// Text of a value for messages: control bytes escaped, at most 40 characters (io::Clip).
+inline std::string Clip(const std::string& text) { return io::Clip(text); }
 
 // Parses a number of type T from the whole of *text* within [lo, hi]; finite for doubles.
 template <typename T>

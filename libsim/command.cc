@@ -10,7 +10,7 @@
 // form: None without a turn_neck formats as "" (a client that does nothing sends nothing, and ""
 // does not parse), and a dash with no active leg formats as "(dash)", which does not parse
 // either. Not a hot path: ParseCommand allocates. Error messages are one line: input text
-// they quote shows control characters as \xHH and is cut to 40 characters (ClipText).
+// they quote shows control characters as \xHH and is cut to 40 characters (io::Clip).
 #include "libsim/command.h"
 
 #include <cmath>
@@ -36,8 +36,8 @@ bool IsSpace(char c) {
 }
 
 // Input text as it may appear inside a one-line error message: control characters (a line
-// break among them) as \xHH, cut to at most 40 characters (ClipText, params.h).
-std::string Printable(std::string_view text) { return ClipText(text); }
+// break among them) as \xHH, cut to at most 40 characters (io::Clip, libio/files.h).
+std::string Printable(std::string_view text) { return io::Clip(text); }
 
 // Reads the S-expressions of `text` into *out; false with *error on unbalanced parentheses or
 // an atom outside any list.

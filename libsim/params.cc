@@ -7,7 +7,7 @@
 // PHYSICS.md §2.
 //
 // Errors at this file boundary are ParamsError with a one-line "FILE:LINE: message"; file text
-// they quote (a value, a name) is cut by ClipText. ApplyConf works on a copy and assigns it only
+// they quote (a value, a name) is cut by io::Clip. ApplyConf works on a copy and assigns it only
 // when the whole text was accepted. Every value is checked against its valid range (the table's
 // last column) as it is set; the pairs of STORMER_PARAM_ORDER once the whole text was read.
 // ValidatePlayerType holds a PlayerType's fields to the ranges of their rows.
@@ -241,7 +241,7 @@ double NumericValue(const Params& params, const Entry& entry) {
 // "name = value is outside its valid range [lo, hi] (unit)", the value's text clipped.
 std::string RangeMessage(std::string_view name, std::string_view value_text,
                          const ParamRange& range, std::string_view unit) {
-  std::string msg = std::string(name) + " = " + ClipText(value_text) +
+  std::string msg = std::string(name) + " = " + io::Clip(value_text) +
                     " is outside its valid range " + FormatRange(range);
   if (!unit.empty()) msg += " (" + std::string(unit) + ")";
   return msg;
@@ -286,7 +286,7 @@ bool SetEntry(Params* params, const Entry& entry, std::string_view value, std::s
   if (error != nullptr) {
     *error = result == Result::kOutOfRange
                  ? RangeError(entry, value)
-                 : "bad value '" + ClipText(value) + "' for " + std::string(entry.info.name) +
+                 : "bad value '" + io::Clip(value) + "' for " + std::string(entry.info.name) +
                        " (expected " + std::string(Expected(entry.info.kind)) + ")";
   }
   return false;
@@ -436,12 +436,12 @@ bool ApplyLine(std::string_view line, Params* params, std::string* error, size_t
     return false;
   }
   if (!group.empty() && group != "server" && group != "player") {
-    *error = "unknown parameter '" + ClipText(lhs) + "' (groups are server:: and player::)";
+    *error = "unknown parameter '" + io::Clip(lhs) + "' (groups are server:: and player::)";
     return false;
   }
   const Entry* entry = FindEntry(name);
   if (entry == nullptr) {
-    *error = "unknown parameter '" + ClipText(name) + "'";
+    *error = "unknown parameter '" + io::Clip(name) + "'";
     return false;
   }
   const std::string_view group_of_entry = entry->info.is_player_param ? "player" : "server";
@@ -465,40 +465,6 @@ std::string JoinNames(const std::vector<std::string>& names) {
 }
 
 }  // namespace
-
-std::string ClipText(std::string_view text) {
-  constexpr size_t kMax = 40;   // longer text is cut ...
-  constexpr size_t kKeep = 37;  // ... to at most this much, then "..."
-  std::string out;
-  size_t cut = 0;  // the longest prefix of out ending at a character boundary, <= kKeep
-  for (size_t i = 0; i < text.size();) {
-    const auto u = static_cast<unsigned char>(text[i]);
-    if (u < 0x20 || u == 0x7f) {
-      static constexpr char kHex[] = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[u >> 4];
-      out += kHex[u & 0xf];
-      ++i;
-    } else {
-      // A byte with the UTF-8 continuation bytes that follow it (at most 3).
-      size_t n = 1;
-      if (u >= 0xC0) {
-        while (n < 4 && i + n < text.size() &&
-               (static_cast<unsigned char>(text[i + n]) & 0xC0) == 0x80) {
-          ++n;
-        }
-      }
-      out.append(text.substr(i, n));
-      i += n;
-    }
-    if (out.size() <= kKeep) cut = out.size();
-    if (out.size() > kMax) {
-      out.resize(cut);
-      return out + "...";
-    }
-  }
-  return out;
-}
 
 PlayerType DefaultPlayerType(const Params& params) {
   PlayerType t;
@@ -546,7 +512,7 @@ const std::vector<ParamInfo>& ParamTable() {
 bool SetParam(Params* params, std::string_view name, std::string_view value, std::string* error) {
   const Entry* entry = FindEntry(name);
   if (entry == nullptr) {
-    if (error != nullptr) *error = "unknown parameter '" + ClipText(name) + "'";
+    if (error != nullptr) *error = "unknown parameter '" + io::Clip(name) + "'";
     return false;
   }
   return SetEntry(params, *entry, value, error);  // the parsers write only on success
@@ -554,7 +520,7 @@ bool SetParam(Params* params, std::string_view name, std::string_view value, std
 
 std::string GetParam(const Params& params, std::string_view name) {
   const Entry* entry = FindEntry(name);
-  if (entry == nullptr) throw ParamsError("unknown parameter '" + ClipText(name) + "'");
+  if (entry == nullptr) throw ParamsError("unknown parameter '" + io::Clip(name) + "'");
   return FormatValue(params, *entry);
 }
 

@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "libio/files.h"
 #include "libsim/params_range.h"
 #include "libsim/params_table.h"
 
@@ -88,12 +89,6 @@ class ParamsError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-
-/// Text read from a file (a value, a name, a command) as a one-line error message may quote it:
-/// control characters as \xHH, and text longer than 40 characters so written cut to its first
-/// 37 or fewer (never inside a UTF-8 sequence) followed by "...". Every libsim message that
-/// quotes file text goes through this, so that a 10 MB value gives a short message.
-std::string ClipText(std::string_view text);
 
 /// Sets one parameter from its conf-file text ("0.94", "true", "\"name\"").
 /// Returns false (params unchanged) with *error set for an unknown name, a bad value or a value

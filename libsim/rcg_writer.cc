@@ -60,7 +60,7 @@ std::string FormatValue(int v) { return std::to_string(v); }
 std::string FormatValue(bool v) { return v ? "1" : "0"; }
 std::string FormatValue(const std::string& v) {
   if (v.find_first_of("\"\n\r") != std::string::npos) {
-    throw std::invalid_argument("rcg: string parameter value '" + ClipText(v) +
+    throw std::invalid_argument("rcg: string parameter value '" + io::Clip(v) +
                                 "' contains a quote or a line break");
   }
   return "\"" + v + "\"";
@@ -617,7 +617,7 @@ int ToInt(std::string_view s, std::string_view what) {
   int v = 0;
   const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
   if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) {
-    Bad("bad " + std::string(what) + " '" + ClipText(s) + "'");
+    Bad("bad " + std::string(what) + " '" + io::Clip(s) + "'");
   }
   return v;
 }
@@ -626,7 +626,7 @@ double ToReal(std::string_view s, std::string_view what) {
   double v = 0.0;
   const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
   if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) {
-    Bad("bad " + std::string(what) + " '" + ClipText(s) + "'");
+    Bad("bad " + std::string(what) + " '" + io::Clip(s) + "'");
   }
   return v;
 }
@@ -634,13 +634,13 @@ double ToReal(std::string_view s, std::string_view what) {
 uint32_t ToHexState(std::string_view s) {
   std::string_view digits = s;
   if (s != "0") {
-    if (s.size() < 3 || s.substr(0, 2) != "0x") Bad("bad state '" + ClipText(s) + "'");
+    if (s.size() < 3 || s.substr(0, 2) != "0x") Bad("bad state '" + io::Clip(s) + "'");
     digits = s.substr(2);
   }
   uint32_t v = 0;
   const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v, 16);
   if (r.ec != std::errc() || r.ptr != digits.data() + digits.size()) {
-    Bad("bad state '" + ClipText(s) + "'");
+    Bad("bad state '" + io::Clip(s) + "'");
   }
   return v;
 }
@@ -684,7 +684,7 @@ RcgPlayerEntry ParsePlayer(const Node& n) {
   } else if (side == "r") {
     e.side = Side::kRight;
   } else {
-    Bad("bad side '" + ClipText(side) + "'");
+    Bad("bad side '" + io::Clip(side) + "'");
   }
   e.unum = IntAt(id, 1, "unum");
   e.type = IntAt(n, 1, "type");
@@ -812,7 +812,7 @@ RcgLog ParseRcg(std::string_view text, std::string_view filename) {
         r.time = IntAt(n, 1, "time");
         const std::string_view mode = AtomAt(n, 2, "play mode").atom;
         const std::optional<PlayMode> m = ParsePlayMode(mode);
-        if (!m) Bad("unknown play mode '" + ClipText(mode) + "'");
+        if (!m) Bad("unknown play mode '" + io::Clip(mode) + "'");
         r.mode = *m;
         r.show_index = show_index;
         log.playmodes.push_back(r);
@@ -832,7 +832,7 @@ RcgLog ParseRcg(std::string_view text, std::string_view filename) {
         s.line = line_no;
         log.shows.push_back(std::move(s));
       } else {
-        Bad("unknown record '" + ClipText(name) + "'");
+        Bad("unknown record '" + io::Clip(name) + "'");
       }
     }
   } catch (const ParseError& e) {

@@ -359,7 +359,7 @@ NoisyReport CheckNoisy(const std::vector<TraceEpisode>& episodes, const NoisySet
                        ep->initial_players[i].unum == first.initial_players[i].unum;
       }
       if (!same_players || ep->steps.size() != first.steps.size()) {
-        throw TraceError(ep->Where() + ": episode '" + ClipText(name) + "': repeat " +
+        throw TraceError(ep->Where() + ": episode '" + io::Clip(name) + "': repeat " +
                          std::to_string(ep->repeat) + " differs from the first repeat (line " +
                          std::to_string(first.line) + ") in its players or number of records");
       }

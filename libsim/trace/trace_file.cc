@@ -1,6 +1,6 @@
 // Parsing and validating traces files (JSON Lines, shared/traces/README.md) and building the
 // simulator's parameters and start state from an episode; see trace_file.h. Messages quote the
-// file's text (names, keys, values, commands) through ClipText, so they stay short.
+// file's text (names, keys, values, commands) through io::Clip, so they stay short.
 #include "libsim/trace/trace_file.h"
 
 #include <cmath>
@@ -21,7 +21,7 @@ class Reader {
  public:
   Reader(std::string file, int line) : file_(std::move(file)), line_(line) {}
 
-  void set_episode(const std::string& name) { episode_ = ClipText(name); }
+  void set_episode(const std::string& name) { episode_ = io::Clip(name); }
 
   [[noreturn]] void Fail(const std::string& path, const std::string& what) const {
     std::string msg = file_ + ":" + std::to_string(line_) + ": ";
@@ -32,7 +32,7 @@ class Reader {
   }
 
   static std::string Join(const std::string& path, std::string_view key) {
-    return path.empty() ? ClipText(key) : path + "." + ClipText(key);
+    return path.empty() ? io::Clip(key) : path + "." + io::Clip(key);
   }
   static std::string Index(const std::string& path, size_t i) {
     return path + "[" + std::to_string(i) + "]";
@@ -98,7 +98,7 @@ class Reader {
     return v;
   }
 
-  static std::string Describe(const json& v) { return ClipText(v.dump()); }
+  static std::string Describe(const json& v) { return io::Clip(v.dump()); }
 
  private:
   std::string file_;
@@ -130,7 +130,7 @@ Side ReadSide(const Reader& r, const json& v, const std::string& path) {
   const std::string s = r.String(v, path);
   if (s == "l") return Side::kLeft;
   if (s == "r") return Side::kRight;
-  r.Fail(path, "expected \"l\" or \"r\", got \"" + ClipText(s) + "\"");
+  r.Fail(path, "expected \"l\" or \"r\", got \"" + io::Clip(s) + "\"");
 }
 
 TracePlayer ReadPlayer(const Reader& r, const json& v, const std::string& path, bool with_state) {
@@ -213,7 +213,7 @@ void ReadStep(const Reader& r, const json& v, const std::string& path, size_t k,
   s.pmode = r.String(r.Field(v, "pmode", path), Reader::Join(path, "pmode"));
   const auto mode = ParsePlayMode(s.pmode);
   if (!mode) {
-    r.Fail(Reader::Join(path, "pmode"), "unknown play mode \"" + ClipText(s.pmode) + "\"");
+    r.Fail(Reader::Join(path, "pmode"), "unknown play mode \"" + io::Clip(s.pmode) + "\"");
   }
   s.mode = *mode;
 
@@ -234,7 +234,7 @@ void ReadStep(const Reader& r, const json& v, const std::string& path, size_t k,
     c.text = r.String(it.value(), kpath);
     std::string error;
     const auto cmd = ParseCommand(c.text, &error);
-    if (!cmd) r.Fail(kpath, "cannot parse command \"" + ClipText(c.text) + "\": " + error);
+    if (!cmd) r.Fail(kpath, "cannot parse command \"" + io::Clip(c.text) + "\": " + error);
     c.command = *cmd;
     s.commands.push_back(std::move(c));
   }
@@ -409,8 +409,8 @@ std::vector<TraceEpisode> ReadTraceFile(const std::string& path) {
 Params ParamsFor(const TraceEpisode& episode) {
   Params params;
   for (const auto& [name, text] : episode.params) {
-    const std::string prefix = episode.Where() + ": episode '" + ClipText(episode.name) +
-                               "': params." + ClipText(name) + ": ";
+    const std::string prefix = episode.Where() + ": episode '" + io::Clip(episode.name) +
+                               "': params." + io::Clip(name) + ": ";
     const ParamInfo* info = FindParam(name);
     if (info == nullptr) throw TraceError(prefix + "unknown server parameter");
     std::string value = text;
@@ -420,13 +420,13 @@ Params ParamsFor(const TraceEpisode& episode) {
     }
     std::string error;
     if (!SetParam(&params, name, value, &error)) {
-      throw TraceError(prefix + "bad value " + ClipText(text) + " (" + error + ")");
+      throw TraceError(prefix + "bad value " + io::Clip(text) + " (" + error + ")");
     }
   }
   try {
     ValidateParams(params);  // the pairs that bound one range (min <= max)
   } catch (const ParamsError& e) {
-    throw TraceError(episode.Where() + ": episode '" + ClipText(episode.name) +
+    throw TraceError(episode.Where() + ": episode '" + io::Clip(episode.name) +
                      "': params: " + e.what());
   }
   return params;
@@ -464,14 +464,14 @@ PlayerType PlayerTypeFor(const TraceEpisode& episode, const Params& params) {
     } else if (name == "catchable_area_l_stretch") {
       type.catchable_area_l_stretch = value;
     } else if (name != "id") {
-      throw TraceError(episode.Where() + ": episode '" + ClipText(episode.name) +
-                       "': player_type_0." + ClipText(name) + ": unknown player type field");
+      throw TraceError(episode.Where() + ": episode '" + io::Clip(episode.name) +
+                       "': player_type_0." + io::Clip(name) + ": unknown player type field");
     }
   }
   try {
     ValidatePlayerType(type);  // every field inside its row's valid range
   } catch (const ParamsError& e) {
-    throw TraceError(episode.Where() + ": episode '" + ClipText(episode.name) +
+    throw TraceError(episode.Where() + ": episode '" + io::Clip(episode.name) +
                      "': player_type_0: " + e.what());
   }
   return type;

@@ -72,14 +72,26 @@ TEST(SkipUtf8BomTest, SkipsOnlyALeadingMark) {
   EXPECT_EQ(SkipUtf8Bom(""), "");
 }
 
-TEST(ClipTest, CutsLongTextAndHidesControlCharacters) {
-  EXPECT_EQ(Clip("short"), "short");
-  const std::string huge(10 * kMiB, 'v');  // a conf's 10 MB value
-  const std::string clipped = Clip(huge);
-  EXPECT_LT(clipped.size(), 100u);
-  EXPECT_EQ(clipped, std::string(57, 'v') + "... (10485703 more bytes)");
-  EXPECT_EQ(Clip("a\nb\tc\x7f"), "a?b?c?");
-  EXPECT_EQ(Clip("abcdef", 4), "a... (5 more bytes)");
+TEST(ClipTest, KeepsShortTextCutsLongTextEscapesControls) {
+  EXPECT_EQ(Clip(""), "");
+  EXPECT_EQ(Clip("0.94"), "0.94");
+  EXPECT_EQ(Clip(std::string(40, 'x')), std::string(40, 'x'));
+  EXPECT_EQ(Clip(std::string(41, 'x')), std::string(37, 'x') + "...");
+  EXPECT_EQ(Clip(std::string(10u << 20, 'x')), std::string(37, 'x') + "...");
+  EXPECT_EQ(Clip(std::string("a\nb\x7f\0c", 6)), "a\\x0ab\\x7f\\x00c");
+  // Never cut inside a UTF-8 sequence or an escape.
+  EXPECT_EQ(Clip(std::string(36, 'x') + "\xc3\xa9" + std::string(10, 'y')),
+            std::string(36, 'x') + "...");
+  EXPECT_EQ(Clip(std::string(35, 'x') + "\xe2\x82\xac" + std::string(10, 'y')),
+            std::string(35, 'x') + "...");
+  EXPECT_EQ(Clip(std::string(35, 'x') + "\n" + std::string(10, 'y')), std::string(35, 'x') + "...");
+  EXPECT_EQ(Clip(std::string(30, 'x') + "\xc3\xa9"), std::string(30, 'x') + "\xc3\xa9");
+}
+
+TEST(ClipTest, TakesOtherLengths) {
+  EXPECT_EQ(Clip("abcdef", 4), "a...");
+  EXPECT_EQ(Clip("abcd", 4), "abcd");
+  EXPECT_LT(Clip(std::string(10 * kMiB, 'v'), 120).size(), 121u);
 }
 
 TEST(SizeTextTest, PicksAUnit) {

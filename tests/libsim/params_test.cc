@@ -703,7 +703,7 @@ TEST(ParamRangeTest, FormerHangValuesAreRefusedWhereTheyAreRead) {
 }
 
 // A 10 MB value or name in a conf gives a message of bounded length that still names the file
-// and line: the text it quotes is cut (ClipText).
+// and line: the text it quotes is cut (io::Clip).
 TEST(ParamRangeTest, HugeValuesAndNamesGiveShortMessages) {
   const std::string big(10u << 20, '7');
   const std::string word(10u << 20, 'a');
@@ -732,23 +732,6 @@ TEST(ParamRangeTest, HugeValuesAndNamesGiveShortMessages) {
   EXPECT_EQ(error, "unknown parameter '" + std::string(37, 'a') + "...'");
   EXPECT_FALSE(SetParam(&p, "ball_decay", big, &error));
   EXPECT_LT(error.size(), 300u);
-}
-
-TEST(ClipTextTest, KeepsShortTextCutsLongTextEscapesControls) {
-  EXPECT_EQ(ClipText(""), "");
-  EXPECT_EQ(ClipText("0.94"), "0.94");
-  EXPECT_EQ(ClipText(std::string(40, 'x')), std::string(40, 'x'));
-  EXPECT_EQ(ClipText(std::string(41, 'x')), std::string(37, 'x') + "...");
-  EXPECT_EQ(ClipText(std::string(10u << 20, 'x')), std::string(37, 'x') + "...");
-  EXPECT_EQ(ClipText(std::string("a\nb\x7f\0c", 6)), "a\\x0ab\\x7f\\x00c");
-  // Never cut inside a UTF-8 sequence or an escape.
-  EXPECT_EQ(ClipText(std::string(36, 'x') + "\xc3\xa9" + std::string(10, 'y')),
-            std::string(36, 'x') + "...");
-  EXPECT_EQ(ClipText(std::string(35, 'x') + "\xe2\x82\xac" + std::string(10, 'y')),
-            std::string(35, 'x') + "...");
-  EXPECT_EQ(ClipText(std::string(35, 'x') + "\n" + std::string(10, 'y')),
-            std::string(35, 'x') + "...");
-  EXPECT_EQ(ClipText(std::string(30, 'x') + "\xc3\xa9"), std::string(30, 'x') + "\xc3\xa9");
 }
 
 TEST(ValidatePlayerTypeTest, FieldsAreHeldToTheirRowsRanges) {

@@ -357,7 +357,7 @@ TEST(TraceFileTest, FormerHangValuesAreRefusedNamingFileAndLine) {
 }
 
 // A 10 MB name, key, value or command in an episode gives a message of bounded length that
-// still names the file and line: the text it quotes is cut (ClipText).
+// still names the file and line: the text it quotes is cut (io::Clip).
 TEST(TraceFileTest, HugeTextGivesAShortMessage) {
   const std::string big(10u << 20, 'x');
   std::vector<nlohmann::json> cases;
