@@ -12,6 +12,7 @@ stormer_app(benchmark benchmark.cc stormer_sim_bench stormer_skills stormer_tact
 stormer_app(demo demo.cc stormer_sim stormer_rl)
 stormer_app(train-kick train_kick.cc stormer_skills)
 stormer_app(train-skill train_skill.cc stormer_skills)
+stormer_app(train-attack train_attack.cc stormer_tactics)
 stormer_app(train-2v1 train_2v1.cc stormer_tactics)
 stormer_app(train-2v2 train_2v2.cc stormer_tactics)
 stormer_app(train-ppq train_ppq.cc stormer_tactics)

@@ -69,8 +69,10 @@ int main(int argc, char** argv) {
   stormer::sim::SimBenchSettings settings;
   skills::SkillBenchSettings bench;
   skills::TrainBenchSettings train_bench;
-  app.add_flag("--tactics", tactics_rows,
-               "2v1 and 2v2: greedy, PPQ and learned policies on held-out episodes (default task)");
+  app.add_flag(
+      "--tactics", tactics_rows,
+      "the attack (--tasks, default 2v1,2v2): greedy, PPQ and learned policies on held-out "
+      "episodes (the default job)");
   app.add_flag(
       "--sim", sim,
       "measure simulator cycles per second and kick/intercept/dribble decisions per second");
@@ -116,7 +118,9 @@ int main(int argc, char** argv) {
   app.add_option("--tactic-nets", attack.tactic_nets_dir,
                  "--tactics: directory of the tactic-*.net and ppq-*.net files (default: "
                  "--nets-dir)");
-  app.add_option("--tasks", tasks, "--tactics: tasks, e.g. 2v1 (default: 2v1,2v2)")
+  app.add_option("--tasks", tasks,
+                 "--tactics: tasks of " + stormer::tactics::AttackTaskNames() +
+                     ", e.g. 2v1,3v2 (default: 2v1,2v2)")
       ->capture_default_str();
   app.add_option("--rcg-episodes", attack.rcg_episodes, "--tactics: logged episodes per policy")
       ->check(CLI::Range(0, 1000))

@@ -1,4 +1,4 @@
-// train-2v1: learns the 2v1 attack (apps/train_attack_main.h).
+// train-2v1: train-attack --task 2v1 under its own name (apps/train_attack_main.h).
 //
 //   train-2v1 [--learner iql|optimistic|nfq] [--seed N] [--episodes N] [--threads N] [--resume]
 #include "apps/train_attack_main.h"

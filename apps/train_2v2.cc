@@ -1,4 +1,4 @@
-// train-2v2: learns the 2v2 attack (apps/train_attack_main.h).
+// train-2v2: train-attack --task 2v2 under its own name (apps/train_attack_main.h).
 //
 //   train-2v2 [--learner iql|optimistic|nfq] [--seed N] [--episodes N] [--threads N] [--resume]
 #include "apps/train_attack_main.h"

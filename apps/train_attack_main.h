@@ -1,5 +1,6 @@
-// The body of train-2v1 and train-2v2: trains the attack's two independent learners
-// (tactics/attack_train.h) with the flags of its settings table, prints the effective settings,
+// The body of train-attack (--task NAME, any task of the table) and of its fixed-task names
+// train-2v1 and train-2v2: trains the attack's independent learners, one per attacker
+// (tactics/attack_train.h), with the flags of its settings table, prints the effective settings,
 // one progress line per learning-curve point, and at the end (or after Ctrl-C, which stops after
 // the current round with a checkpoint; a second Ctrl-C exits at once) what was written and, when
 // stopped, the exact command that resumes the run.
@@ -8,21 +9,25 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "apps/cli.h"
 #include "tactics/attack_train.h"
 
 namespace stormer::apps {
 
+/// `task` fixes the task (train-2v1, train-2v2: no --task flag); "" takes it from --task.
 inline int TrainAttackMain(int argc, char** argv, const char* program, const std::string& task) {
   namespace tactics = stormer::tactics;
   using S = tactics::AttackTrainSettings;
-  CLI::App app{std::string(program) + ": learn the " + task +
-               " attack (two independent learners over the moves, METHODS.md 3-5)"};
+  CLI::App app{std::string(program) + ": learn the " + (task.empty() ? "N-vs-M" : task) +
+               " attack (one independent learner per attacker over the moves, METHODS.md 3-5)"};
   S settings;
-  settings.task = task;
+  if (!task.empty()) settings.task = task;
+  const std::vector<std::string> skip =
+      task.empty() ? std::vector<std::string>{} : std::vector<std::string>{"task"};
   const rl::SettingsTable<S> table = tactics::AttackTrainTable();
-  TableFlags<S> flags(app, table, settings, {"task"});
+  TableFlags<S> flags(app, table, settings, skip);
   bool quiet = false;
   app.add_flag("--quiet", quiet, "print errors only");
   if (const int code = ParseOrExit(app, argc, argv, program); code >= 0) return code;
@@ -53,7 +58,7 @@ inline int TrainAttackMain(int argc, char** argv, const char* program, const std
           "checkpoint: %s\nresume with:\n  %s\n",
           static_cast<long long>(r.episodes_done), static_cast<long long>(s.episodes),
           s.out.c_str(), s.curve_csv.c_str(), s.curve_svg.c_str(), s.checkpoint.c_str(),
-          rl::SettingsCommandLine(program, table, s, "--resume", {"task"}).c_str());
+          rl::SettingsCommandLine(program, table, s, "--resume", skip).c_str());
       return 130;
     }
     if (!quiet) {

@@ -1,22 +1,26 @@
-// train-ppq: trains the PPQ tactic's success nets for one attack task (tactics/ppq.h): labels
+// train-ppq: trains the PPQ tactic's success nets for one attack task (tactics/ppq_train.h): labels
 // with-ball moves executed from sampled situations, fits one net per move, picks the priority
 // threshold on the progress set and writes the net file.
 //
-//   train-ppq --task 2v1 [--seed N] [--situations N] [--threads N] [--out FILE]
+//   train-ppq --task 2v1|2v2|3v2|3v3|4v3 [--seed N] [--situations N] [--threads N] [--out FILE]
 // Exit codes: 0 done, 2 bad input, 1 other.
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "apps/cli.h"
 #include "librl/text.h"
-#include "tactics/ppq.h"
+#include "tactics/ppq_train.h"
 
 int main(int argc, char** argv) {
   namespace tactics = stormer::tactics;
   namespace apps = stormer::apps;
   CLI::App app{"train-ppq: learn the PPQ tactic's success-probability nets (METHODS.md 6)"};
   tactics::PpqTrainSettings s;
-  app.add_option("--task", s.task, "2v1 or 2v2")
-      ->check(CLI::IsMember({"2v1", "2v2"}))
+  std::vector<std::string> tasks;
+  for (const tactics::AttackTask& t : tactics::AttackTasks()) tasks.push_back(t.name);
+  app.add_option("--task", s.task, "attack task: " + tactics::AttackTaskNames())
+      ->check(CLI::IsMember(tasks))
       ->capture_default_str();
   app.add_option("--preset", s.preset, "parameter preset (physics, the skills' nets)")
       ->capture_default_str();
@@ -43,9 +47,10 @@ int main(int argc, char** argv) {
       std::printf("%s\n", line.c_str());
       std::fflush(stdout);
     });
+    const tactics::MoveSet moves(tactics::FindAttackTask(r.settings.task).num_attackers);
     std::printf("success labels per move:");
     for (size_t m = 0; m < r.positive_rate.size(); ++m) {
-      std::printf(" %s %.2f", tactics::MoveName(tactics::kPass + static_cast<int>(m)).c_str(),
+      std::printf(" %s %.2f", moves.Name(tactics::kPass + static_cast<int>(m)).c_str(),
                   r.positive_rate[m]);
     }
     std::printf("\nthreshold %.2f; wrote %s (%.1f s)\n", r.nets.threshold, r.settings.out.c_str(),

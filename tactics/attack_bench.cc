@@ -12,8 +12,9 @@
 #include "librl/text.h"
 #include "libsim/rcg_writer.h"
 #include "skills/common/skill_nets.h"
-#include "tactics/attack_train.h"
-#include "tactics/ppq.h"
+#include "tactics/attack_env.h"
+#include "tactics/attack_policy.h"
+#include "tactics/ppq_policy.h"
 
 namespace stormer::tactics {
 namespace {
@@ -32,27 +33,17 @@ struct Candidate {
 };
 
 PolicyFactory FactoryOf(const AttackEnv& env, const Candidate& c) {
+  const int na = env.num_attackers();
   if (c.q) {
-    return [c]() {
-      AttackPolicies p;
-      for (int i = 0; i < kNumAttackers; ++i) {
-        p[i] = std::make_unique<QPolicy>(&c.q->agents[i], 0.0, c.tolerance);
-      }
-      return p;
-    };
+    return EachAttacker(na, [c](int i) {
+      return std::make_unique<QPolicy>(&c.q->agents[static_cast<size_t>(i)], 0.0, c.tolerance);
+    });
   }
   if (c.ppq) {
-    return [env, c]() {
-      AttackPolicies p;
-      for (auto& q : p) q = std::make_unique<PpqPolicy>(env, c.ppq.get());
-      return p;
-    };
+    return EachAttacker(na,
+                        [&env, c](int) { return std::make_unique<PpqPolicy>(env, c.ppq.get()); });
   }
-  return [env]() {
-    AttackPolicies p;
-    for (auto& q : p) q = std::make_unique<GreedyPolicy>(env.params, env.settings, env.rules);
-    return p;
-  };
+  return EachAttacker(na, [&env](int) { return std::make_unique<GreedyPolicy>(env); });
 }
 
 // The name of the i-th logged episode of a policy.
@@ -83,8 +74,8 @@ io::OutputClaim ClaimLogs(const AttackBenchSettings& s) {
 void WriteLogs(const AttackEnv& env, const AttackBenchSettings& s, const std::string& task,
                const Candidate& c, std::vector<std::string>* notes) {
   if (s.rcg_dir.empty() || s.rcg_episodes <= 0) return;
-  std::unique_ptr<AttackSkills> skills = env.LoadSkills();
-  AttackPolicies policies = FactoryOf(env, c)();
+  std::unique_ptr<AttackSkills> skills = env.MakeSkills();
+  const AttackPolicies policies = FactoryOf(env, c)();
   for (int i = 0; i < s.rcg_episodes && i < s.episodes; ++i) {
     const std::string path = s.rcg_dir + "/" + RcgLogName(task, c.policy, i);
     sim::RcgSettings rs;
@@ -94,22 +85,30 @@ void WriteLogs(const AttackEnv& env, const AttackBenchSettings& s, const std::st
     sim::RcgWriter log(path, env.params, rs);
     EpisodeHooks hooks;
     hooks.on_cycle = [&log](const sim::WorldState& w) { log.Write(w); };
-    hooks.on_decision = [&log](const sim::WorldState& w, int attacker, int move) {
-      log.Message(w.time, "A" + std::to_string(attacker + 1) + ": " + MoveName(move));
+    hooks.on_decision = [&log, &env](const sim::WorldState& w, int attacker, int move) {
+      log.Message(w.time, "A" + std::to_string(attacker + 1) + ": " + env.moves.Name(move));
     };
-    const AttackEpisodeResult r = RunAttackEpisode(
-        env.params, env.settings, env.rules, skills.get(), HeldOutAttackStart(env, s.test_set, i),
-        {policies[0].get(), policies[1].get()}, false, nullptr, &hooks);
+    EpisodeOptions options;
+    options.hooks = &hooks;
+    const AttackEpisodeResult r =
+        RunAttackEpisode(env, skills.get(), HeldOutAttackStart(env, s.test_set, i),
+                         PolicyPointers(policies), options);
     log.Close();
     notes->push_back("wrote " + path + " (" + AttackOutcomeName(r.outcome) + " after " +
                      std::to_string(r.cycles) + " cycles)");
   }
 }
 
-// Refuses an empty task list and a task named twice (its rows would be printed twice).
+// Refuses an empty task list, a task not in the table and a task named twice (its rows would be
+// printed twice).
 void CheckTaskList(const std::vector<std::string>& tasks) {
   if (tasks.empty()) throw std::invalid_argument("--tasks: no task given (e.g. 2v1,2v2)");
   for (size_t i = 0; i < tasks.size(); ++i) {
+    try {
+      FindAttackTask(tasks[i]);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--tasks: ") + e.what());
+    }
     for (size_t j = 0; j < i; ++j) {
       if (tasks[i] == tasks[j]) {
         throw std::invalid_argument("--tasks: " + rl::Clip(tasks[i]) + " is given twice");
@@ -119,12 +118,6 @@ void CheckTaskList(const std::vector<std::string>& tasks) {
 }
 
 }  // namespace
-
-std::string ShippedPpqNetPath(const std::string& nets_dir, const std::string& task,
-                              const std::string& preset) {
-  const std::string dir = nets_dir.empty() ? sim::DataDir() + "/nets" : nets_dir;
-  return dir + "/ppq-" + task + "-" + skills::PresetLabel(preset) + ".net";
-}
 
 std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
                                                std::vector<std::string>* notes) {
@@ -196,13 +189,13 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
       const std::vector<bool> goals = r.Goals();
       if (name == "greedy") {
         greedy_goals = goals;
-        row.paper_rate = PaperGreedyRate(task);
+        row.paper_rate = env.task.paper_greedy_rate;
       } else {
         const rl::McNemarResult m = rl::McNemar(goals, greedy_goals);
         row.p_mcnemar = m.p_value;
         row.only_policy = static_cast<int>(m.only_a);
         row.only_greedy = static_cast<int>(m.only_b);
-        if (name == "learned") row.paper_rate = PaperLearnedRate(task);
+        if (name == "learned") row.paper_rate = env.task.paper_learned_rate;
       }
       rows.push_back(row);
     };

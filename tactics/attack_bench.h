@@ -1,4 +1,5 @@
-// The tactics benchmark, the project's main job: for 2v1 and 2v2, every policy on the same fixed
+// The tactics benchmark, the project's main job: for each attack task (2v1 and 2v2 by default,
+// any of the task table with --tasks), every policy on the same fixed
 // evaluation episodes (held-out set `test_set`, seeds disjoint from training): scoring rate with
 // n and its Wilson 95 % interval, mean cycles to a goal, the exact McNemar p-value of the policy
 // against greedy (paired by episode), and the paper's figure beside ours.
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "librl/eval.h"
+#include "tactics/attack_env.h"
 #include "tactics/attack_eval.h"
 
 namespace stormer::tactics {
@@ -61,9 +63,5 @@ nlohmann::ordered_json AttackBenchRowJson(const AttackBenchRow& row);
 
 /// The rows as an aligned text table.
 std::string AttackBenchTable(const std::vector<AttackBenchRow>& rows);
-
-/// The shipped PPQ success nets of a task.
-std::string ShippedPpqNetPath(const std::string& nets_dir, const std::string& task,
-                              const std::string& preset);
 
 }  // namespace stormer::tactics

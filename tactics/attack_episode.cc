@@ -1,7 +1,6 @@
 // The attack episode loop (attack_episode.h).
 #include "tactics/attack_episode.h"
 
-#include <span>
 #include <stdexcept>
 
 #include "libsim/step.h"
@@ -9,27 +8,37 @@
 
 namespace stormer::tactics {
 
-AttackEpisodeResult RunAttackEpisode(const sim::Params& params, const AttackSettings& settings,
-                                     const MoveRules& rules, AttackSkills* skills,
-                                     sim::WorldState world,
-                                     const std::array<AttackPolicy*, kNumAttackers>& policies,
-                                     bool record, rl::Rng* explore, const EpisodeHooks* hooks) {
+AttackEpisodeResult RunAttackEpisode(const AttackEnv& env, AttackSkills* skills,
+                                     sim::WorldState world, std::span<AttackPolicy* const> policies,
+                                     const EpisodeOptions& options) {
+  const sim::Params& params = env.params;
+  const AttackSettings& settings = env.settings;
+  const MoveContext context = env.move_context();
+  const int na = settings.num_attackers;
+  if (static_cast<int>(policies.size()) != na) {
+    throw std::invalid_argument("attack episode: " + std::to_string(policies.size()) +
+                                " policies for " + std::to_string(na) + " attackers");
+  }
+  const bool record = options.record;
+  const EpisodeHooks* hooks = options.hooks;
   AttackEpisodeResult result;
+  result.transitions.resize(static_cast<size_t>(na));
   if (hooks && hooks->on_cycle) hooks->on_cycle(world);
-  std::array<RunningMove, kNumAttackers> running;
+  RunningMove running[kMaxAttackers];
   struct Pending {
     bool active = false;
     Eigen::VectorXd obs;
     int move = 0;
     int start_cycle = 0;
   };
-  std::array<Pending, kNumAttackers> pending;
-  std::array<int, kNumAttackers> previous = {-1, -1};
+  Pending pending[kMaxAttackers];
+  int previous[kMaxAttackers];
+  for (int& p : previous) p = -1;
   int last_holder = BallHolder(params, world);
   sim::Command commands[sim::WorldState::kMaxPlayers];
   const int start_cycle = world.cycle;
   for (;;) {
-    for (int i = 0; i < kNumAttackers; ++i) {
+    for (int i = 0; i < na; ++i) {
       if (running[i].move >= 0) continue;
       const AttackObservation obs = Observe(params, settings, world, i);
       if (record && pending[i].active) {
@@ -42,22 +51,20 @@ AttackEpisodeResult RunAttackEpisode(const sim::Params& params, const AttackSett
         result.transitions[i].push_back(std::move(t));
       }
       const AttackDecision decision{&world, i, &obs, previous[i]};
-      const int move = policies[i]->Choose(decision, explore);
-      if (move < 0 || move >= kNumMoves || IsBallMove(move) != obs.has_ball) {
-        throw std::logic_error("attack policy chose an illegal move " + MoveName(move));
+      const int move = policies[i]->Choose(decision, options.explore);
+      if (move < 0 || move >= env.moves.size() || MoveSet::IsBallMove(move) != obs.has_ball) {
+        throw std::logic_error("attack policy chose an illegal move " + env.moves.Name(move));
       }
-      const int field_move = obs.mirrored ? MirrorMove(move) : move;
-      running[i] = StartMove(params, rules, world, i, field_move);
+      const int field_move = obs.mirrored ? env.moves.Mirror(move) : move;
+      running[i] = StartMove(context, world, i, field_move);
       if (hooks && hooks->on_decision) hooks->on_decision(world, i, field_move);
       if (record) pending[i] = {true, obs.v, move, world.cycle};
       previous[i] = move;
       ++result.decisions;
-      if (move == kPass) ++result.passes;
+      if (env.moves.Kind(move) == MoveKind::kPass) ++result.passes;
     }
-    for (int i = 0; i < kNumAttackers; ++i) {
-      commands[i] = MoveCommand(params, rules, world, i, running[i], skills);
-    }
-    for (int d = kFirstDefender; d < world.num_players; ++d) {
+    for (int i = 0; i < na; ++i) commands[i] = MoveCommand(context, world, i, running[i], skills);
+    for (int d = na; d < world.num_players; ++d) {
       commands[d] = DefenderCommand(params, settings, world, d);
     }
     const sim::StepEvents events =
@@ -70,7 +77,7 @@ AttackEpisodeResult RunAttackEpisode(const sim::Params& params, const AttackSett
       const bool goal = outcome == AttackOutcome::kGoal;
       result.cost = settings.step_cost * result.cycles + (goal ? 0.0 : 1.0);
       if (record) {
-        for (int i = 0; i < kNumAttackers; ++i) {
+        for (int i = 0; i < na; ++i) {
           if (!pending[i].active) continue;
           rl::SmdpTransition t;
           t.obs = std::move(pending[i].obs);
@@ -85,11 +92,11 @@ AttackEpisodeResult RunAttackEpisode(const sim::Params& params, const AttackSett
     const int holder = BallHolder(params, world);
     if (holder >= 0 && holder != last_holder) {
       last_holder = holder;
-      for (RunningMove& r : running) r.move = -1;
+      for (int i = 0; i < na; ++i) running[i].move = -1;
       continue;
     }
-    for (int i = 0; i < kNumAttackers; ++i) {
-      if (MoveEnded(params, rules, world, i, running[i])) running[i].move = -1;
+    for (int i = 0; i < na; ++i) {
+      if (MoveEnded(context, world, i, running[i])) running[i].move = -1;
     }
   }
 }

@@ -11,14 +11,15 @@
 // decision's observation, or the episode's outcome: kGoal for a goal, kFailure otherwise).
 #pragma once
 
-#include <array>
 #include <functional>
+#include <span>
 #include <vector>
 
 #include "librl/rng.h"
 #include "librl/smdp_q.h"
 #include "libsim/params.h"
 #include "libsim/world_state.h"
+#include "tactics/attack_env.h"
 #include "tactics/attack_policy.h"
 #include "tactics/attack_task.h"
 #include "tactics/moves.h"
@@ -38,18 +39,22 @@ struct AttackEpisodeResult {
   AttackOutcome outcome = AttackOutcome::kRunning;
   int cycles = 0;     // steps until the end
   double cost = 0.0;  // step_cost * cycles + (0 for a goal, 1 otherwise)
-  int decisions = 0;  // moves started by both attackers
+  int decisions = 0;  // moves started by all attackers
   int passes = 0;     // pass moves started
-  std::array<std::vector<rl::SmdpTransition>, kNumAttackers> transitions;  // with record only
+  std::vector<std::vector<rl::SmdpTransition>> transitions;  // per attacker, with record only
 };
 
-/// Plays `start` to its end with policies[i] deciding for attacker i. `explore` (may be null) is
-/// handed to the policies; `hooks` may be null.
-AttackEpisodeResult RunAttackEpisode(const sim::Params& params, const AttackSettings& settings,
-                                     const MoveRules& rules, AttackSkills* skills,
-                                     sim::WorldState start,
-                                     const std::array<AttackPolicy*, kNumAttackers>& policies,
-                                     bool record, rl::Rng* explore,
-                                     const EpisodeHooks* hooks = nullptr);
+/// How an episode is played besides its start and policies.
+struct EpisodeOptions {
+  bool record = false;         // keep each attacker's SMDP transitions
+  rl::Rng* explore = nullptr;  // handed to the policies (may be null)
+  const EpisodeHooks* hooks = nullptr;
+};
+
+/// Plays `start` to its end with policies[i] deciding for attacker i (one per attacker).
+/// `skills` are the calling thread's own (env.MakeSkills()).
+AttackEpisodeResult RunAttackEpisode(const AttackEnv& env, AttackSkills* skills,
+                                     sim::WorldState start, std::span<AttackPolicy* const> policies,
+                                     const EpisodeOptions& options = {});
 
 }  // namespace stormer::tactics

@@ -45,6 +45,12 @@ sim::WorldState TrainingAttackStart(const AttackEnv& env, uint64_t seed, int64_t
                            rl::DeriveSeed(seed, e, kTrainingNoiseStream));
 }
 
+std::vector<AttackPolicy*> PolicyPointers(const AttackPolicies& policies) {
+  std::vector<AttackPolicy*> p;
+  for (const auto& q : policies) p.push_back(q.get());
+  return p;
+}
+
 std::vector<bool> AttackEvalResult::Goals() const {
   std::vector<bool> g;
   g.reserve(episodes.size());
@@ -64,7 +70,7 @@ AttackEvalResult EvaluateAttack(const AttackEnv& env, const PolicyFactory& facto
     std::unique_ptr<AttackSkills> skills;
     AttackPolicies policies;
     try {
-      skills = env.LoadSkills();
+      skills = env.MakeSkills();
       policies = factory();
     } catch (...) {
 #pragma omp critical(stormer_attack_eval_error)
@@ -75,9 +81,8 @@ AttackEvalResult EvaluateAttack(const AttackEnv& env, const PolicyFactory& facto
       if (!skills) continue;
       try {
         const AttackEpisodeResult r =
-            RunAttackEpisode(env.params, env.settings, env.rules, skills.get(),
-                             HeldOutAttackStart(env, eval.set, eval.first + i),
-                             {policies[0].get(), policies[1].get()}, false, nullptr);
+            RunAttackEpisode(env, skills.get(), HeldOutAttackStart(env, eval.set, eval.first + i),
+                             PolicyPointers(policies));
         out.episodes[i] = Record(r);
       } catch (...) {
 #pragma omp critical(stormer_attack_eval_error)

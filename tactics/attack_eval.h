@@ -2,11 +2,10 @@
 // starts from SampleAttackStart(draw seed rl::HeldOutStartSeed(k, i), noise seed
 // rl::HeldOutNoiseSeed(i)), so every policy plays the same episodes (paired comparisons) and no
 // trainer ever draws them (trainers use TrainingStartSeeds). Episodes run in parallel with
-// OpenMP; each thread builds its own skills and policies, and results are kept in episode order,
-// so every figure is identical for any thread count.
+// OpenMP; each thread makes its own skills (on the environment's shared nets) and policies, and
+// results are kept in episode order, so every figure is identical for any thread count.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -15,6 +14,7 @@
 
 #include "librl/eval.h"
 #include "libsim/params.h"
+#include "tactics/attack_env.h"
 #include "tactics/attack_episode.h"
 #include "tactics/attack_policy.h"
 #include "tactics/attack_task.h"
@@ -22,23 +22,21 @@
 
 namespace stormer::tactics {
 
-/// The environment every tactical run shares: physics, the skills' nets, the task, the moves.
-struct AttackEnv {
-  sim::Params params;
-  std::string preset = "v19";  // the skills' nets are <task>-<preset label>.net
-  std::string nets_dir;        // "" = DataDir()/nets
-  AttackSettings settings;
-  MoveRules rules;
-  /// Loads the skills (one set per thread).
-  std::unique_ptr<AttackSkills> LoadSkills() const {
-    return AttackSkills::Load(params, preset, nets_dir);
-  }
-};
-
-/// Both attackers' policies for one thread.
-using AttackPolicies = std::array<std::unique_ptr<AttackPolicy>, kNumAttackers>;
-/// Makes a fresh pair of policies (called once per thread).
+/// One policy per attacker for one thread.
+using AttackPolicies = std::vector<std::unique_ptr<AttackPolicy>>;
+/// Makes a fresh set of policies, one per attacker (called once per thread).
 using PolicyFactory = std::function<AttackPolicies()>;
+/// The policies as the episode takes them.
+std::vector<AttackPolicy*> PolicyPointers(const AttackPolicies& policies);
+/// A factory of one policy type per attacker, each made by make(attacker).
+template <typename Make>
+PolicyFactory EachAttacker(int num_attackers, Make make) {
+  return [num_attackers, make]() {
+    AttackPolicies p;
+    for (int i = 0; i < num_attackers; ++i) p.push_back(make(i));
+    return p;
+  };
+}
 
 /// The start state of episode i of held-out set `set`.
 sim::WorldState HeldOutAttackStart(const AttackEnv& env, uint64_t set, int i);

@@ -47,10 +47,12 @@ int DirectionTowardsGoal(sim::Vec2 from) {
 
 AttackObservation Observe(const sim::Params& params, const AttackSettings& settings,
                           const sim::WorldState& w, int self) {
-  const int nd = settings.num_defenders;
+  const ObsLayout L(settings);
+  const int na = settings.num_attackers, nd = settings.num_defenders;
   AttackObservation o;
-  o.v.resize(ObservationSize(nd));
+  o.v.resize(L.Size());
   o.mirrored = w.ball.pos.y < 0.0;
+  o.self = self;
   const double s = o.mirrored ? -1.0 : 1.0;
   auto put_pos = [&](int i, sim::Vec2 p) {
     o.v[i] = sim::kPitchHalfLength - p.x;
@@ -60,86 +62,113 @@ AttackObservation Observe(const sim::Params& params, const AttackSettings& setti
     o.v[i] = -v.x;
     o.v[i + 1] = s * v.y;
   };
-  put_pos(kObsBall, w.ball.pos);
-  put_vel(kObsBall + 2, w.ball.vel);
-  const int mate = self == 0 ? 1 : 0;
-  for (int k = 0; k < 2; ++k) {
-    const sim::Player& p = w.players[k == 0 ? self : mate];
-    const int base = k == 0 ? kObsSelf : kObsMate;
+  auto put_player = [&](int base, const sim::Player& p) {
     put_pos(base, p.pos);
     put_vel(base + 2, p.vel);
     o.v[base + 4] = -std::cos(p.body);
     o.v[base + 5] = s * std::sin(p.body);
-  }
-  // Defenders by distance to the ball (ties: index order).
-  int order[2] = {kFirstDefender, kFirstDefender + 1};
-  if (nd == 2 &&
-      (w.players[order[1]].pos - w.ball.pos).R() < (w.players[order[0]].pos - w.ball.pos).R()) {
-    std::swap(order[0], order[1]);
+  };
+  put_pos(ObsLayout::Ball(), w.ball.pos);
+  put_vel(ObsLayout::Ball() + 2, w.ball.vel);
+  put_player(ObsLayout::Self(), w.players[self]);
+  SortedTeammates(w, na, self, o.mates.data());
+  for (int j = 0; j < L.num_mates(); ++j) put_player(L.Mate(j), w.players[o.mates[j]]);
+  // Defenders by distance to the ball (ties: index order; insertion sort is stable).
+  int order[kMaxDefenders];
+  for (int k = 0; k < nd; ++k) {
+    const int d = na + k;
+    const double dist = (w.players[d].pos - w.ball.pos).R();
+    int j = k;
+    for (; j > 0 && (w.players[order[j - 1]].pos - w.ball.pos).R() > dist; --j) {
+      order[j] = order[j - 1];
+    }
+    order[j] = d;
   }
   for (int k = 0; k < nd; ++k) {
-    put_pos(kObsDefenders + 4 * k, w.players[order[k]].pos);
-    put_vel(kObsDefenders + 4 * k + 2, w.players[order[k]].vel);
+    put_pos(L.Defender(k), w.players[order[k]].pos);
+    put_vel(L.Defender(k) + 2, w.players[order[k]].vel);
   }
-  const int tail = ObsTail(nd);
   o.has_ball = sim::Kickable(params, w, self);
-  o.v[tail] = o.has_ball ? 1.0 : 0.0;
-  o.v[tail + 1] = sim::Kickable(params, w, mate) ? 1.0 : 0.0;
-  o.v[tail + 2] = static_cast<double>(w.cycle) / settings.max_cycles;
+  o.v[L.SelfBall()] = o.has_ball ? 1.0 : 0.0;
+  for (int j = 0; j < L.num_mates(); ++j) {
+    o.v[L.MateBall(j)] = sim::Kickable(params, w, o.mates[j]) ? 1.0 : 0.0;
+  }
+  o.v[L.Time()] = static_cast<double>(w.cycle) / settings.max_cycles;
   const double thr = settings.turn_threshold_deg;
   const int hz = settings.reach_horizon;
-  o.v[tail + 3] = EarliestReach(params, w, self, 100.0, thr, hz).cycles;
-  o.v[tail + 4] = EarliestReach(params, w, mate, 100.0, thr, hz).cycles;
+  o.v[L.ReachSelf()] = EarliestReach(params, w, self, 100.0, thr, hz).cycles;
+  for (int j = 0; j < L.num_mates(); ++j) {
+    o.v[L.ReachMate(j)] = EarliestReach(params, w, o.mates[j], 100.0, thr, hz).cycles;
+  }
   int def_reach = hz + 1;
   for (int k = 0; k < nd; ++k) {
     def_reach = std::min(
-        def_reach,
-        EarliestReach(params, w, kFirstDefender + k, settings.defender_dash_power, thr, hz).cycles);
+        def_reach, EarliestReach(params, w, na + k, settings.defender_dash_power, thr, hz).cycles);
   }
-  o.v[tail + 5] = def_reach;
+  o.v[L.ReachDefender()] = def_reach;
   return o;
+}
+
+bool ReachesBallFirst(const AttackObservation& o, const ObsLayout& L) {
+  const double self = o.v[L.ReachSelf()];
+  for (int j = 0; j < L.num_mates(); ++j) {
+    const double mate = o.v[L.ReachMate(j)];
+    if (mate < self || (mate == self && o.mates[j] < o.self)) return false;
+  }
+  return true;
+}
+
+sim::Vec2 ObsShotTarget(const sim::Params& params, const MoveRules& rules, int shot) {
+  return {0.0, ShotAimY(params, rules, shot)};
 }
 
 AttackFeatureMap::AttackFeatureMap(const sim::Params& params, const AttackSettings& settings,
                                    const MoveRules& rules)
-    : num_defenders_(settings.num_defenders),
-      obs_size_(tactics::ObservationSize(settings.num_defenders)),
-      goal_half_width_(0.5 * params.goal_width),
-      rules_(rules) {
-  ValidateAttackSettings(settings);
-}
+    : layout_((ValidateAttackSettings(settings), settings)),
+      moves_(settings.num_attackers),
+      params_(params),
+      rules_(rules) {}
 
-int AttackFeatureMap::NumInputs(int) const { return obs_size_ + kMoveFeatures; }
+int AttackFeatureMap::NumInputs(int) const { return layout_.Size() + kMoveFeatures; }
 
 std::vector<std::string> AttackFeatureMap::FeatureNames(int action) const {
+  const int nm = layout_.num_mates();
+  auto mate_name = [nm](int j) {
+    return nm == 1 ? std::string("mate") : "mate" + std::to_string(j + 1);
+  };
   std::vector<std::string> n = {"ball_x", "ball_y", "ball_vx", "ball_vy"};
-  for (const char* who : {"self", "mate"}) {
-    for (const char* f : {"_x", "_y", "_vx", "_vy", "_cos", "_sin"})
-      n.push_back(who + std::string(f));
+  std::vector<std::string> players = {"self"};
+  for (int j = 0; j < nm; ++j) players.push_back(mate_name(j));
+  for (const std::string& who : players) {
+    for (const char* f : {"_x", "_y", "_vx", "_vy", "_cos", "_sin"}) n.push_back(who + f);
   }
-  for (int k = 0; k < num_defenders_; ++k) {
+  for (int k = 0; k < layout_.num_defenders(); ++k) {
     const std::string d = "def" + std::to_string(k + 1);
     for (const char* f : {"_x", "_y", "_vx", "_vy"}) n.push_back(d + f);
   }
-  for (const char* f :
-       {"self_ball", "mate_ball", "time", "reach_self", "reach_mate", "reach_def"}) {
-    n.push_back(f);
-  }
+  n.push_back("self_ball");
+  for (int j = 0; j < nm; ++j) n.push_back(mate_name(j) + "_ball");
+  n.push_back("time");
+  n.push_back("reach_self");
+  for (int j = 0; j < nm; ++j) n.push_back("reach_" + mate_name(j));
+  n.push_back("reach_def");
   const size_t common = n.size();
+  const MoveKind kind =
+      action >= 0 && action < moves_.size() ? moves_.Kind(action) : MoveKind::kWait;
   if (action < 0) {
     for (int k = 1; k <= kMoveFeatures; ++k) n.push_back("move_feature_" + std::to_string(k));
-  } else if (action == kPass) {
+  } else if (kind == MoveKind::kPass) {
     n.push_back("pass_dist");
     n.push_back("pass_clear");
-  } else if (action >= kShootLeft && action <= kShootRight) {
+  } else if (kind == MoveKind::kShoot) {
     n.push_back("shot_dist");
     n.push_back("shot_angle");
     n.push_back("shot_clear");
-  } else if (action >= kDribble0 && action < kDribble0 + kNumDirections) {
+  } else if (kind == MoveKind::kDribble) {
     n.push_back("cone_def");
     n.push_back("target_goal_dist");
     n.push_back("target_inside");
-  } else if (action >= kGo0 && action < kGo0 + kNumDirections) {
+  } else if (kind == MoveKind::kGo) {
     n.push_back("target_goal_dist");
     n.push_back("target_def");
   }
@@ -148,14 +177,15 @@ std::vector<std::string> AttackFeatureMap::FeatureNames(int action) const {
 }
 
 bool AttackFeatureMap::Legal(const Eigen::VectorXd& obs, int action) const {
-  if (action < 0 || action >= kNumMoves) return false;
-  const bool has_ball = obs[ObsTail(num_defenders_)] > 0.5;
-  return IsBallMove(action) == has_ball;
+  if (action < 0 || action >= moves_.size()) return false;
+  const bool has_ball = obs[layout_.SelfBall()] > 0.5;
+  return MoveSet::IsBallMove(action) == has_ball;
 }
 
 void AttackFeatureMap::Features(const Eigen::VectorXd& obs, int action,
                                 Eigen::Ref<Eigen::VectorXd> out) const {
-  const int nd = num_defenders_;
+  const ObsLayout& L = layout_;
+  const int nd = L.num_defenders();
   // The scaled observation.
   auto scale_group = [&](int base, int n_pos_vel) {
     for (int j = 0; j < n_pos_vel; ++j) {
@@ -163,43 +193,41 @@ void AttackFeatureMap::Features(const Eigen::VectorXd& obs, int action,
       out[base + 2 * j + 1] = obs[base + 2 * j + 1] * (j == 0 ? kPosScale : kVelScale);
     }
   };
-  scale_group(kObsBall, 2);
-  for (int base : {kObsSelf, kObsMate}) {
+  scale_group(ObsLayout::Ball(), 2);
+  for (int p = -1; p < L.num_mates(); ++p) {
+    const int base = p < 0 ? ObsLayout::Self() : L.Mate(p);
     scale_group(base, 2);
     out[base + 4] = obs[base + 4];
     out[base + 5] = obs[base + 5];
   }
-  for (int k = 0; k < nd; ++k) scale_group(kObsDefenders + 4 * k, 2);
-  const int tail = ObsTail(nd);
-  out[tail] = obs[tail];
-  out[tail + 1] = obs[tail + 1];
-  out[tail + 2] = obs[tail + 2];
-  for (int j = 3; j < 6; ++j) out[tail + j] = obs[tail + j] * kReachScale;
-  int i = obs_size_;
-  const sim::Vec2 ball = At(obs, kObsBall);
-  const sim::Vec2 self = At(obs, kObsSelf);
+  for (int k = 0; k < nd; ++k) scale_group(L.Defender(k), 2);
+  for (int j = L.SelfBall(); j <= L.Time(); ++j) out[j] = obs[j];
+  for (int j = L.ReachSelf(); j <= L.ReachDefender(); ++j) out[j] = obs[j] * kReachScale;
+  int i = L.Size();
+  const sim::Vec2 ball = At(obs, ObsLayout::Ball());
+  const sim::Vec2 self = At(obs, ObsLayout::Self());
   auto least_defender_distance = [&](auto dist) {
     double best = kCap;
-    for (int k = 0; k < nd; ++k) best = std::min(best, dist(At(obs, kObsDefenders + 4 * k)));
+    for (int k = 0; k < nd; ++k) best = std::min(best, dist(At(obs, L.Defender(k))));
     return best;
   };
-  if (action == kPass) {
-    const sim::Vec2 mate = At(obs, kObsMate);
+  const MoveSpec& move = moves_[action];
+  if (move.kind == MoveKind::kPass) {
+    const sim::Vec2 mate = At(obs, L.Mate(move.index));
     out[i++] = (mate - ball).R() * kPosScale;
     out[i++] =
         least_defender_distance([&](sim::Vec2 d) { return SegmentDistance(d, ball, mate); }) / kCap;
-  } else if (action >= kShootLeft && action <= kShootRight) {
+  } else if (move.kind == MoveKind::kShoot) {
     // Observation frame: the goal centre at the origin, left = +y.
-    const double y = goal_half_width_ - rules_.shot_post_offset;
-    const sim::Vec2 target{0.0, action == kShootLeft ? y : (action == kShootRight ? -y : 0.0)};
+    const sim::Vec2 target = ObsShotTarget(params_, rules_, move.index);
     const sim::Vec2 to = target - ball;
     out[i++] = to.R() * kPosScale;
     out[i++] = sim::NormalizeAngle((-to).Th()) / sim::kPi;
     out[i++] =
         least_defender_distance([&](sim::Vec2 d) { return SegmentDistance(d, ball, target); }) /
         kCap;
-  } else if (action >= kDribble0 && action < kDribble0 + kNumDirections) {
-    const double th = DirectionAngle(action - kDribble0);
+  } else if (move.kind == MoveKind::kDribble) {
+    const double th = DirectionAngle(move.index);
     const sim::Vec2 dir{-std::cos(th), std::sin(th)};
     out[i++] = least_defender_distance([&](sim::Vec2 d) {
                  const sim::Vec2 rel = d - self;
@@ -211,8 +239,8 @@ void AttackFeatureMap::Features(const Eigen::VectorXd& obs, int action,
     const sim::Vec2 target = self + dir * rules_.dribble_distance;
     out[i++] = target.R() * kPosScale;
     out[i++] = InsidePitch(target) / 10.0;
-  } else if (action >= kGo0 && action < kGo0 + kNumDirections) {
-    const double th = DirectionAngle(action - kGo0);
+  } else if (move.kind == MoveKind::kGo) {
+    const double th = DirectionAngle(move.index);
     const sim::Vec2 target = self + sim::Vec2{-std::cos(th), std::sin(th)} * rules_.go_distance;
     out[i++] = target.R() * kPosScale;
     out[i++] = least_defender_distance([&](sim::Vec2 d) { return (d - target).R(); }) / kCap;

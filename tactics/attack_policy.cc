@@ -6,40 +6,37 @@
 
 namespace stormer::tactics {
 
-GreedyPolicy::GreedyPolicy(const sim::Params& params, const AttackSettings& settings,
-                           const MoveRules& rules, double shoot_distance)
-    : params_(params), settings_(settings), rules_(rules), shoot_distance_(shoot_distance) {}
+GreedyPolicy::GreedyPolicy(const AttackEnv& env, double shoot_distance)
+    : params_(env.params),
+      rules_(env.rules),
+      moves_(env.moves),
+      layout_(env.settings),
+      shoot_distance_(shoot_distance) {}
 
 int GreedyPolicy::Choose(const AttackDecision& d, rl::Rng*) {
   const Eigen::VectorXd& v = d.obs->v;
-  const int nd = settings_.num_defenders;
-  const int tail = ObsTail(nd);
-  if (!d.obs->has_ball) {
-    const double self = v[tail + 3], mate = v[tail + 4];
-    const bool fastest = self < mate || (self == mate && d.attacker == 0);
-    return fastest ? kIntercept : kWait;
-  }
+  if (!d.obs->has_ball) return ReachesBallFirst(*d.obs, layout_) ? kIntercept : kWait;
   // Observation frame: goal centre at the origin, the field in +x.
-  const sim::Vec2 ball{v[kObsBall], v[kObsBall + 1]};
+  const sim::Vec2 ball{v[ObsLayout::Ball()], v[ObsLayout::Ball() + 1]};
   if (ball.R() <= shoot_distance_) {
-    const double y = 0.5 * params_.goal_width - rules_.shot_post_offset;
-    int best = kShootMiddle;
+    int best = moves_.Id(MoveKind::kShoot, 1);
     double best_clear = -1.0;
-    for (int m : {kShootLeft, kShootMiddle, kShootRight}) {
-      const sim::Vec2 target{0.0, m == kShootLeft ? y : (m == kShootRight ? -y : 0.0)};
+    for (int shot = 0; shot < kNumShots; ++shot) {
+      const sim::Vec2 target = ObsShotTarget(params_, rules_, shot);
       double clear = 1e9;
-      for (int k = 0; k < nd; ++k) {
-        const sim::Vec2 def{v[kObsDefenders + 4 * k], v[kObsDefenders + 4 * k + 1]};
-        clear = std::min(clear, SegmentDistance(def, ball, target));
+      for (int k = 0; k < layout_.num_defenders(); ++k) {
+        const int i = layout_.Defender(k);
+        clear = std::min(clear, SegmentDistance({v[i], v[i + 1]}, ball, target));
       }
       if (clear > best_clear) {
         best_clear = clear;
-        best = m;
+        best = moves_.Id(MoveKind::kShoot, shot);
       }
     }
     return best;
   }
-  return kDribble0 + DirectionTowardsGoal({v[kObsSelf], v[kObsSelf + 1]});
+  const int self = ObsLayout::Self();
+  return moves_.Id(MoveKind::kDribble, DirectionTowardsGoal({v[self], v[self + 1]}));
 }
 
 }  // namespace stormer::tactics

@@ -7,11 +7,14 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "librl/net_file.h"
 #include "librl/rng.h"
 #include "librl/smdp_q.h"
 #include "libsim/params.h"
 #include "libsim/world_state.h"
+#include "tactics/attack_env.h"
 #include "tactics/attack_observation.h"
 #include "tactics/attack_task.h"
 #include "tactics/moves.h"
@@ -35,20 +38,20 @@ class AttackPolicy {
   virtual int Choose(const AttackDecision& decision, rl::Rng* rng) = 0;
 };
 
-/// The greedy baseline (METHODS.md §3.6): without the ball, the attacker with the shorter
-/// EarliestReach intercepts (ties: attacker 0) and the other waits; with the ball, within
-/// shoot_distance of the goal centre it shoots at the variant whose shot segment has the largest
-/// defender clearance, otherwise it dribbles in the direction nearest the goal bearing.
+/// The greedy baseline (METHODS.md §3.6): without the ball, the attacker that reaches it first
+/// (ReachesBallFirst) intercepts and the others wait; with the ball, within shoot_distance of
+/// the goal centre it shoots at the variant whose shot segment has the largest defender
+/// clearance, otherwise it dribbles in the direction nearest the goal bearing.
 class GreedyPolicy : public AttackPolicy {
  public:
-  GreedyPolicy(const sim::Params& params, const AttackSettings& settings,
-               const MoveRules& rules = {}, double shoot_distance = 18.0);
+  explicit GreedyPolicy(const AttackEnv& env, double shoot_distance = 18.0);
   int Choose(const AttackDecision& decision, rl::Rng* rng) override;
 
  private:
   sim::Params params_;
-  AttackSettings settings_;
   MoveRules rules_;
+  MoveSet moves_;
+  ObsLayout layout_;
   double shoot_distance_;
 };
 
@@ -68,5 +71,15 @@ class QPolicy : public AttackPolicy {
   double epsilon_;
   double tolerance_;
 };
+
+/// Every agent's trained nets from a tactic net file (agent i's move nets i * moves ..), checked
+/// against the task and the learner that must have trained them (so that one learner's nets are
+/// never reported as another's); throws rl::FileError naming the file.
+struct AttackNets {
+  std::vector<rl::QNets> agents;
+  rl::NetFile file;
+};
+AttackNets LoadAttackNets(const std::string& path, const AttackEnv& env, const rl::QFeatureMap* map,
+                          const std::string& learner);
 
 }  // namespace stormer::tactics

@@ -4,17 +4,49 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "libio/files.h"
 #include "librl/text.h"
 #include "libsim/rng.h"
 #include "skills/common/start_sampler.h"
 
 namespace stormer::tactics {
 
-std::string AttackTaskName(const AttackSettings& s) { return s.num_defenders == 1 ? "2v1" : "2v2"; }
+AttackSettings AttackTask::Settings() const {
+  AttackSettings s;
+  s.num_attackers = num_attackers;
+  s.num_defenders = num_defenders;
+  return s;
+}
+
+const std::vector<AttackTask>& AttackTasks() {
+  static const std::vector<AttackTask> tasks = {
+      {"2v1", 2, 1, 0.85, 0.35}, {"2v2", 2, 2, 0.55, 0.10}, {"3v2", 3, 2, -1.0, -1.0},
+      {"3v3", 3, 3, -1.0, -1.0}, {"4v3", 4, 3, -1.0, -1.0},
+  };
+  return tasks;
+}
+
+std::string AttackTaskNames() {
+  std::string names;
+  for (const AttackTask& t : AttackTasks()) names += (names.empty() ? "" : ", ") + t.name;
+  return names;
+}
+
+const AttackTask& FindAttackTask(const std::string& name) {
+  for (const AttackTask& t : AttackTasks()) {
+    if (t.name == name) return t;
+  }
+  throw std::invalid_argument("task '" + io::Clip(name) + "': one of " + AttackTaskNames());
+}
+
+std::string AttackTaskName(const AttackSettings& s) {
+  return std::to_string(s.num_attackers) + "v" + std::to_string(s.num_defenders);
+}
 
 std::string DescribeAttackSettings(const AttackSettings& s) {
   using rl::ExactText;
-  return "num_defenders=" + std::to_string(s.num_defenders) +
+  return (s.num_attackers == 2 ? "" : "num_attackers=" + std::to_string(s.num_attackers) + " ") +
+         "num_defenders=" + std::to_string(s.num_defenders) +
          " step_cost=" + ExactText(s.step_cost) + " max_cycles=" + std::to_string(s.max_cycles) +
          " a1_goal_dist=[" + ExactText(s.a1_goal_dist_min) + "," + ExactText(s.a1_goal_dist_max) +
          "] a1_bearing_max_deg=" + ExactText(s.a1_bearing_max_deg) +
@@ -34,7 +66,12 @@ void ValidateAttackSettings(const AttackSettings& s) {
   auto fail = [](const std::string& what) {
     throw std::invalid_argument("attack settings: " + what);
   };
-  if (s.num_defenders != 1 && s.num_defenders != 2) fail("num_defenders must be 1 or 2");
+  if (s.num_attackers < 2 || s.num_attackers > kMaxAttackers) {
+    fail("num_attackers must be in 2.." + std::to_string(kMaxAttackers));
+  }
+  if (s.num_defenders < 1 || s.num_defenders > kMaxDefenders) {
+    fail("num_defenders must be in 1.." + std::to_string(kMaxDefenders));
+  }
   if (!(s.step_cost >= 0.0 && s.step_cost < 1.0)) fail("step_cost must be in [0, 1)");
   if (s.max_cycles < 1 || s.max_cycles > 100000) fail("max_cycles must be in 1..100000");
   if (!(s.a1_goal_dist_min > 2.0 && s.a1_goal_dist_min <= s.a1_goal_dist_max &&
@@ -94,7 +131,8 @@ sim::WorldState SampleAttackStart(const sim::Params& params, const AttackSetting
     if (tries == skills::kMaxStartDraws) {
       skills::ThrowNoStartState(
           "attack", "start state",
-          "every player inside the pitch, attacker 2 in the attacking half, players at least "
+          "every player inside the pitch, every attacker but A1 in the attacking half, players at "
+          "least "
           "min_separation = " +
               skills::StartNumber(s.min_separation) +
               " m apart and defenders at least def_ball_min_dist = " +
@@ -109,37 +147,43 @@ sim::WorldState SampleAttackStart(const sim::Params& params, const AttackSetting
     const double body1 =
         sim::NormalizeAngle((kAttackGoal - a1).Th() + draw.Uniform(-spread, spread));
     const sim::Vec2 ball = a1 + sim::Vec2::Polar(s.ball_offset, body1);
-    // Attacker 2: 5-15 m from A1 in any direction, inside the attacking half.
-    const double d2 = draw.Uniform(s.a2_dist_min, s.a2_dist_max);
-    const double dir2 = draw.Uniform(-sim::kPi, sim::kPi);
-    const sim::Vec2 a2 = a1 + sim::Vec2::Polar(d2, dir2);
-    const double body2 =
-        sim::NormalizeAngle((kAttackGoal - a2).Th() + draw.Uniform(-spread, spread));
+    // Attacker 2 (and every further one, drawn alike): 5-15 m from A1 in any direction, inside
+    // the attacking half.
+    sim::Vec2 pos[kMaxAttackers + kMaxDefenders];
+    double body[kMaxAttackers];
+    pos[0] = a1;
+    body[0] = body1;
+    for (int k = 1; k < s.num_attackers; ++k) {
+      const double d2 = draw.Uniform(s.a2_dist_min, s.a2_dist_max);
+      const double dir2 = draw.Uniform(-sim::kPi, sim::kPi);
+      pos[k] = a1 + sim::Vec2::Polar(d2, dir2);
+      body[k] = sim::NormalizeAngle((kAttackGoal - pos[k]).Th() + draw.Uniform(-spread, spread));
+    }
     // Defenders between the ball and the goal centre, shifted sideways.
-    sim::Vec2 defs[2];
+    const int na = s.num_attackers;
     const sim::Vec2 to_goal = kAttackGoal - ball;
     const sim::Vec2 normal = sim::Vec2{-to_goal.y, to_goal.x} / to_goal.R();
     for (int k = 0; k < s.num_defenders; ++k) {
       const double f = draw.Uniform(s.def_fraction_min, s.def_fraction_max);
       const double off = draw.Uniform(-s.def_offset_max, s.def_offset_max);
-      defs[k] = ball + to_goal * f + normal * off;
+      pos[na + k] = ball + to_goal * f + normal * off;
     }
     // Rejection: inside the pitch, separations.
-    bool ok = a2.x > 0.0 && InsidePitch(a2, 1.0) && InsidePitch(a1, 1.0);
-    sim::Vec2 all[4] = {a1, a2, defs[0], defs[1]};
-    const int n = kNumAttackers + s.num_defenders;
+    bool ok = InsidePitch(a1, 1.0);
+    for (int k = 1; k < na && ok; ++k) ok = pos[k].x > 0.0 && InsidePitch(pos[k], 1.0);
+    const int n = na + s.num_defenders;
     for (int i = 0; i < n && ok; ++i) {
-      if (!InsidePitch(all[i], 0.5)) ok = false;
+      if (!InsidePitch(pos[i], 0.5)) ok = false;
       for (int j = i + 1; j < n && ok; ++j) {
-        if ((all[i] - all[j]).R() < s.min_separation) ok = false;
+        if ((pos[i] - pos[j]).R() < s.min_separation) ok = false;
       }
-      if (i >= kFirstDefender && (all[i] - ball).R() < s.def_ball_min_dist) ok = false;
+      if (i >= na && (pos[i] - ball).R() < s.def_ball_min_dist) ok = false;
     }
     if (!ok) continue;
-    w.AddPlayer(params, sim::Side::kLeft, 1, a1, body1);
-    w.AddPlayer(params, sim::Side::kLeft, 2, a2, body2);
+    for (int k = 0; k < na; ++k) w.AddPlayer(params, sim::Side::kLeft, k + 1, pos[k], body[k]);
     for (int k = 0; k < s.num_defenders; ++k) {
-      w.AddPlayer(params, sim::Side::kRight, k + 1, defs[k], (ball - defs[k]).Th());
+      const sim::Vec2 d = pos[na + k];
+      w.AddPlayer(params, sim::Side::kRight, k + 1, d, (ball - d).Th());
     }
     w.ball.pos = ball;
     w.referee.prev_ball_pos = ball;
@@ -219,7 +263,7 @@ AttackOutcome ClassifyCycle(const sim::Params& params, const AttackSettings& s,
   if (events.goal_r || events.ball_out || w.mode != sim::PlayMode::kPlayOn) {
     return AttackOutcome::kOut;
   }
-  for (int d = kFirstDefender; d < w.num_players; ++d) {
+  for (int d = s.num_attackers; d < w.num_players; ++d) {
     if (sim::Kickable(params, w, d)) return AttackOutcome::kLost;
   }
   if (w.cycle >= s.max_cycles) return AttackOutcome::kTimeout;
@@ -238,6 +282,36 @@ int BallHolder(const sim::Params& params, const sim::WorldState& w) {
     }
   }
   return best;
+}
+
+int NearestDefender(const sim::WorldState& w, sim::Vec2 point) {
+  int best = -1;
+  double best_d = 0.0;
+  for (int d = 0; d < w.num_players; ++d) {
+    if (!IsDefender(w, d)) continue;
+    const double dist = (w.players[d].pos - point).R();
+    if (best < 0 || dist < best_d) {
+      best = d;
+      best_d = dist;
+    }
+  }
+  return best;
+}
+
+void SortedTeammates(const sim::WorldState& w, int num_attackers, int self, int* out) {
+  int n = 0;
+  for (int i = 0; i < num_attackers; ++i) {
+    if (i != self) out[n++] = i;
+  }
+  const sim::Vec2 from = w.players[self].pos;
+  // Insertion sort, stable: ties keep the lower index first.
+  for (int i = 1; i < n; ++i) {
+    const int m = out[i];
+    const double d = (w.players[m].pos - from).R();
+    int j = i;
+    for (; j > 0 && (w.players[out[j - 1]].pos - from).R() > d; --j) out[j] = out[j - 1];
+    out[j] = m;
+  }
 }
 
 }  // namespace stormer::tactics

@@ -1,6 +1,8 @@
-// The attack task of the tactical level (METHODS.md §3.3, §3.4; PAPER.md §4): two attackers
-// (left team, player indices 0 and 1) against one or two defenders (right team, indices 2, 3)
-// near the right goal, no goalkeeper, the simulator noisy with its referee on.
+// The attack task of the tactical level (METHODS.md §3.3, §3.4; PAPER.md §4): N attackers (left
+// team, player indices 0..N-1) against M defenders (right team, indices N..N+M-1) near the right
+// goal, no goalkeeper, the simulator noisy with its referee on. The tasks are a table
+// (AttackTasks): 2v1 and 2v2 are the paper's; 3v2, 3v3 and 4v3 are the same task with more
+// players (HFO's sizes), their start states extended as SampleAttackStart says.
 //
 // An episode ends when
 //   - the ball crosses the right goal line between the posts: a goal, terminal cost 0;
@@ -24,6 +26,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "libsim/geometry.h"
 #include "libsim/params.h"
@@ -32,13 +35,14 @@
 
 namespace stormer::tactics {
 
-/// Player indices in an attack world.
-inline constexpr int kNumAttackers = 2;
-inline constexpr int kFirstDefender = 2;
+/// The largest teams an attack world holds.
+inline constexpr int kMaxAttackers = 4;
+inline constexpr int kMaxDefenders = 4;
 
 /// Everything that defines the task. Defaults are the frozen, calibrated values.
 struct AttackSettings {
-  int num_defenders = 1;     // 1 (2v1) or 2 (2v2)
+  int num_attackers = 2;     // N, 2..kMaxAttackers; players 0..N-1
+  int num_defenders = 1;     // M, 1..kMaxDefenders; players N..N+M-1
   double step_cost = 0.002;  // cost per cycle
   int max_cycles = 300;      // timeout (failure), cycles
 
@@ -62,9 +66,27 @@ struct AttackSettings {
   int reach_horizon = 60;             // cycles the earliest-reach search looks ahead
 };
 
-/// "2v1" or "2v2".
+/// An entry of the task table.
+struct AttackTask {
+  std::string name;  // "2v1", "3v2", ...
+  int num_attackers = 2;
+  int num_defenders = 1;
+  double paper_learned_rate = -1.0;  // the paper's figures (2v1, 2v2 only; -1: none)
+  double paper_greedy_rate = -1.0;
+  /// The task's settings: the frozen defaults with this entry's team sizes.
+  AttackSettings Settings() const;
+};
+/// The tasks: 2v1, 2v2 (the paper's), 3v2, 3v3, 4v3.
+const std::vector<AttackTask>& AttackTasks();
+/// The entry named `name`; throws std::invalid_argument "task 'x': one of 2v1, 2v2, ...".
+const AttackTask& FindAttackTask(const std::string& name);
+/// "2v1, 2v2, 3v2, 3v3, 4v3".
+std::string AttackTaskNames();
+
+/// "<N>v<M>".
 std::string AttackTaskName(const AttackSettings& settings);
-/// The settings' numbers, one `key=value` list (printed by the apps, stored in net files).
+/// The settings' numbers, one `key=value` list (printed by the apps, stored in net files);
+/// num_attackers is listed only when it is not 2, so that the 2v1 / 2v2 text is unchanged.
 std::string DescribeAttackSettings(const AttackSettings& settings);
 /// Throws std::invalid_argument naming the first bad field.
 void ValidateAttackSettings(const AttackSettings& settings);
@@ -73,7 +95,12 @@ void ValidateAttackSettings(const AttackSettings& settings);
 inline constexpr sim::Vec2 kAttackGoal{sim::kPitchHalfLength, 0.0};
 
 /// A start state (METHODS.md §3.4) drawn from `draw_seed`; the world's own RNG (the simulator
-/// noise) is seeded with `noise_seed`. Deterministic in both seeds. Throws
+/// noise) is seeded with `noise_seed`. In draw order: A1 and the ball; A2 at U[a2_dist] m from
+/// A1 in a uniform direction, body towards the goal +- body_spread_deg; every further attacker
+/// (3v2, ...) drawn exactly like A2 (and held to A2's rule: in the attacking half); then each
+/// defender, the further ones exactly like D2; a placement that breaks a rule is drawn again
+/// whole. With two attackers nothing is drawn between A2 and the defenders, so 2v1 / 2v2 draw
+/// exactly what they drew before the extension. Deterministic in both seeds. Throws
 /// std::invalid_argument for invalid settings, and skills::StartStateError if
 /// skills::kMaxStartDraws draws give no placement that passes the rejection tests.
 sim::WorldState SampleAttackStart(const sim::Params& params, const AttackSettings& settings,
@@ -113,5 +140,17 @@ AttackOutcome ClassifyCycle(const sim::Params& params, const AttackSettings& set
 
 /// The player who has the ball: the nearest live player within its kickable radius, or -1.
 int BallHolder(const sim::Params& params, const sim::WorldState& world);
+
+/// True for the defenders (the right team).
+inline bool IsDefender(const sim::WorldState& world, int player) {
+  return world.players[player].side == sim::Side::kRight;
+}
+/// The defender nearest to `point` (-1 if there is none; ties: the lower index).
+int NearestDefender(const sim::WorldState& world, sim::Vec2 point);
+
+/// Attacker `self`'s teammates (the other attackers, players 0..num_attackers-1) nearest first
+/// from it (ties: the lower index): the order of the teammates in its observation and of its
+/// passes. Writes num_attackers - 1 indices to `out`.
+void SortedTeammates(const sim::WorldState& world, int num_attackers, int self, int* out);
 
 }  // namespace stormer::tactics

@@ -47,8 +47,8 @@ double Epsilon(const S& s, int64_t episode) {
 
 // Writes both agents' nets with the run's metadata.
 rl::NetFile MakeNetFile(const S& s, const AttackEnv& env, const AttackFeatureMap& map,
-                        const std::array<rl::QNets, kNumAttackers>& nets,
-                        const AttackTrainResult& r, const std::string& status) {
+                        const std::vector<rl::QNets>& nets, const AttackTrainResult& r,
+                        const std::string& status) {
   rl::NetFile f;
   for (const rl::QNets& q : nets) {
     for (const rl::Net& n : q.nets()) f.nets.push_back(n);
@@ -57,8 +57,8 @@ rl::NetFile MakeNetFile(const S& s, const AttackEnv& env, const AttackFeatureMap
   f.params_hash = sim::ParamsHash(env.params);
   f.metadata = rl::SettingsMetadata(AttackTrainTable(), s, rl::kSettingNetFile);
   f.metadata.emplace_back("kind", "tactic");
-  f.metadata.emplace_back("moves", std::to_string(kNumMoves));
-  f.metadata.emplace_back("agents", std::to_string(kNumAttackers));
+  f.metadata.emplace_back("moves", std::to_string(map.NumActions()));
+  f.metadata.emplace_back("agents", std::to_string(env.num_attackers()));
   f.metadata.emplace_back("attack_settings", DescribeAttackSettings(env.settings));
   f.metadata.emplace_back("episodes_done", std::to_string(r.episodes_done));
   f.metadata.emplace_back("status", status);
@@ -72,15 +72,19 @@ rl::NetFile MakeNetFile(const S& s, const AttackEnv& env, const AttackFeatureMap
   return f;
 }
 
-void WriteCurves(const S& s, const AttackTrainResult& r) {
+void WriteCurves(const S& s, const AttackEnv& env, const AttackTrainResult& r) {
   rl::WriteFileAtomic(s.curve_csv, rl::CurveCsv(r.curve, kExtraColumns));
   rl::CurvePlot plot;
   plot.title = s.task + " attack, " + s.learner + " (seed " + std::to_string(s.seed) +
                "): scoring rate on the progress set";
   plot.x_label = "training episodes";
-  plot.references = {{PaperLearnedRate(s.task), "paper RL"},
-                     {std::max(1e-3, r.greedy_progress_rate), "greedy (ours)"},
-                     {PaperGreedyRate(s.task), "paper greedy"}};
+  plot.references = {{std::max(1e-3, r.greedy_progress_rate), "greedy (ours)"}};
+  if (env.task.paper_learned_rate >= 0.0) {
+    plot.references.insert(plot.references.begin(), {env.task.paper_learned_rate, "paper RL"});
+  }
+  if (env.task.paper_greedy_rate >= 0.0) {
+    plot.references.push_back({env.task.paper_greedy_rate, "paper greedy"});
+  }
   rl::WriteFileAtomic(s.curve_svg, rl::CurveSvg(r.curve, plot));
 }
 
@@ -88,7 +92,12 @@ void WriteCurves(const S& s, const AttackTrainResult& r) {
 
 rl::SettingsTable<S> AttackTrainTable() {
   rl::SettingsTable<S> t;
-  t.push_back(rl::TextSetting<S>("task", "--task", "2v1 or 2v2", kAll, &S::task, {"2v1", "2v2"}));
+  {
+    std::vector<std::string> names;
+    for (const AttackTask& task : AttackTasks()) names.push_back(task.name);
+    t.push_back(rl::TextSetting<S>("task", "--task", "attack task: " + AttackTaskNames(), kAll,
+                                   &S::task, names));
+  }
   t.push_back(rl::TextSetting<S>("learner", "--learner", "iql, optimistic or nfq", kAll,
                                  &S::learner, {"iql", "optimistic", "nfq"}));
   t.push_back(rl::TextSetting<S>("preset", "--preset", "parameter preset (physics, skills' nets)",
@@ -171,26 +180,14 @@ rl::SettingsTable<S> AttackTrainTable() {
   return t;
 }
 
-AttackEnv MakeAttackEnv(const std::string& task, const std::string& preset,
-                        const std::string& nets_dir) {
-  if (task != "2v1" && task != "2v2") {
-    throw std::invalid_argument("task '" + rl::Clip(task) + "': one of 2v1, 2v2");
-  }
-  AttackEnv env;
-  env.params = sim::LoadPreset(preset);
-  env.preset = preset;
-  env.nets_dir = nets_dir;
-  env.settings.num_defenders = task == "2v1" ? 1 : 2;
-  return env;
-}
-
-double PaperLearnedRate(const std::string& task) { return task == "2v1" ? 0.85 : 0.55; }
-double PaperGreedyRate(const std::string& task) { return task == "2v1" ? 0.35 : 0.10; }
-
 AttackTrainSettings ResolveAttackTrainSettings(const AttackTrainSettings& in) {
   S s = in;
   skills::ParseHidden(s.hidden);
-  if (s.task != "2v1" && s.task != "2v2") throw rl::SettingError("task: one of 2v1, 2v2");
+  try {
+    FindAttackTask(s.task);
+  } catch (const std::invalid_argument&) {
+    throw rl::SettingError("task: one of " + AttackTaskNames());
+  }
   if (s.out.empty()) {
     s.out = "tactic-" + s.task + "-" + s.learner + "-" + skills::PresetLabel(s.preset) + "-seed" +
             std::to_string(s.seed) + ".net";
@@ -199,50 +196,6 @@ AttackTrainSettings ResolveAttackTrainSettings(const AttackTrainSettings& in) {
   if (s.curve_svg.empty()) s.curve_svg = WithExtension(s.out, ".svg");
   if (s.checkpoint.empty()) s.checkpoint = WithExtension(s.out, ".ckpt");
   return s;
-}
-
-std::string ShippedAttackNetPath(const std::string& nets_dir, const std::string& task,
-                                 const std::string& learner, const std::string& preset) {
-  const std::string dir = nets_dir.empty() ? sim::DataDir() + "/nets" : nets_dir;
-  return dir + "/tactic-" + task + "-" + learner + "-" + skills::PresetLabel(preset) + ".net";
-}
-
-AttackNets LoadAttackNets(const std::string& path, const AttackEnv& env, const rl::QFeatureMap* map,
-                          const std::string& learner) {
-  AttackNets out;
-  out.file = rl::LoadNetFile(path);
-  const rl::NetFile& f = out.file;
-  auto fail = [&](const std::string& what) { throw rl::FileError(path, what); };
-  if (f.Metadata("kind") != "tactic")
-    fail("not a tactic net file (kind '" + rl::Clip(f.Metadata("kind")) + "')");
-  const std::string task = AttackTaskName(env.settings);
-  if (f.Metadata("task") != task) {
-    fail("nets of task '" + rl::Clip(f.Metadata("task")) + "', this is " + task);
-  }
-  if (f.Metadata("learner") != learner) {
-    fail("nets of learner '" + rl::Clip(f.Metadata("learner")) + "', expected " + learner);
-  }
-  if (f.params_hash != sim::ParamsHash(env.params)) {
-    fail("trained under other physics (params hash " + rl::HexText(f.params_hash) + ", this is " +
-         rl::HexText(sim::ParamsHash(env.params)) + ")");
-  }
-  if (f.Metadata("attack_settings") != DescribeAttackSettings(env.settings)) {
-    fail("trained on another attack task: " + rl::Clip(f.Metadata("attack_settings")));
-  }
-  const int per_agent = map->NumActions();
-  if (static_cast<int>(f.nets.size()) != per_agent * kNumAttackers) {
-    fail("holds " + std::to_string(f.nets.size()) + " nets, expected " +
-         std::to_string(per_agent * kNumAttackers));
-  }
-  for (int i = 0; i < kNumAttackers; ++i) {
-    std::vector<rl::Net> nets(f.nets.begin() + i * per_agent, f.nets.begin() + (i + 1) * per_agent);
-    try {
-      out.agents[i] = rl::QNets(map, std::move(nets));
-    } catch (const std::invalid_argument& e) {
-      fail(e.what());
-    }
-  }
-  return out;
 }
 
 AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
@@ -273,7 +226,9 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
 
   AttackTrainResult r;
   r.settings = s;
-  std::array<rl::QNets, kNumAttackers> nets;
+  const int na = env.num_attackers();
+  const int nm = map.NumActions();
+  std::vector<rl::QNets> nets(static_cast<size_t>(na));
   std::vector<rl::Net> best_nets;  // keep_best: both agents' nets of the best curve point
   rl::NfqSettings nfq_settings;
   nfq_settings.epochs = s.nfq_epochs;
@@ -281,7 +236,7 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
   nfq_settings.init_range = s.init_range;
   nfq_settings.reinit = s.nfq_reinit;
   std::vector<std::unique_ptr<rl::NfqLearner>> learners;
-  for (int i = 0; i < kNumAttackers; ++i) {
+  for (int i = 0; i < na; ++i) {
     rl::Rng init(rl::DeriveSeed(s.seed, static_cast<uint64_t>(i), kInitStream));
     nets[i] = rl::QNets::Make(&map, hidden, s.init_range, &init);
     if (nfq) {
@@ -301,25 +256,24 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
     if (ck.params_hash != params_hash || ck.settings_hash != settings_hash) {
       throw rl::FileError(s.checkpoint, "written under other physics or settings");
     }
-    const size_t per_run = static_cast<size_t>(kNumMoves * kNumAttackers);
+    const size_t per_run = static_cast<size_t>(nm * na);
     if (ck.nets.size() != per_run && ck.nets.size() != 2 * per_run) {
       throw rl::FileError(s.checkpoint, "holds the wrong number of nets");
     }
     // The current nets, then (keep_best, after the first curve point) the best point's.
     if (ck.nets.size() == 2 * per_run) {
       best_nets.assign(ck.nets.begin() + static_cast<std::ptrdiff_t>(per_run), ck.nets.end());
-      for (int i = 0; i < kNumAttackers; ++i) {
+      for (int i = 0; i < na; ++i) {
         try {
-          rl::QNets check(&map, std::vector<rl::Net>(best_nets.begin() + i * kNumMoves,
-                                                     best_nets.begin() + (i + 1) * kNumMoves));
+          rl::QNets check(&map, std::vector<rl::Net>(best_nets.begin() + i * nm,
+                                                     best_nets.begin() + (i + 1) * nm));
         } catch (const std::invalid_argument& e) {
           throw rl::FileError(s.checkpoint, e.what());
         }
       }
     }
-    for (int i = 0; i < kNumAttackers; ++i) {
-      std::vector<rl::Net> agent(ck.nets.begin() + i * kNumMoves,
-                                 ck.nets.begin() + (i + 1) * kNumMoves);
+    for (int i = 0; i < na; ++i) {
+      std::vector<rl::Net> agent(ck.nets.begin() + i * nm, ck.nets.begin() + (i + 1) * nm);
       try {
         nets[i] = rl::QNets(&map, std::move(agent));
       } catch (const std::invalid_argument& e) {
@@ -354,11 +308,8 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
     r.resumed = true;
   } else {
     // Greedy's progress-set rate: the curve's reference line.
-    const PolicyFactory greedy = [&env]() {
-      AttackPolicies p;
-      for (auto& q : p) q = std::make_unique<GreedyPolicy>(env.params, env.settings, env.rules);
-      return p;
-    };
+    const PolicyFactory greedy =
+        EachAttacker(na, [&env](int) { return std::make_unique<GreedyPolicy>(env); });
     AttackEvalSettings e;
     e.set = 0;
     e.episodes = s.eval_episodes;
@@ -368,10 +319,9 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
 
   const int threads = s.threads > 0 ? s.threads : omp_get_max_threads();
   std::vector<std::unique_ptr<AttackSkills>> skills(static_cast<size_t>(threads));
-  for (auto& sk : skills) sk = env.LoadSkills();
-  std::array<std::unique_ptr<rl::QEvaluator>, kNumAttackers> evaluators;
-  for (int i = 0; i < kNumAttackers; ++i)
-    evaluators[i] = std::make_unique<rl::QEvaluator>(&nets[i]);
+  for (auto& sk : skills) sk = env.MakeSkills();
+  std::vector<std::unique_ptr<rl::QEvaluator>> evaluators(static_cast<size_t>(na));
+  for (int i = 0; i < na; ++i) evaluators[i] = std::make_unique<rl::QEvaluator>(&nets[i]);
   rl::OnlineQSettings online;
   online.lr_down = s.lr;
   online.lr_up = optimistic ? s.lr_up : s.lr;
@@ -419,11 +369,17 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
       try {
         const int64_t e = first + k;
         const double eps = Epsilon(s, e);
-        QPolicy p0(&nets[0], eps, tolerance), p1(&nets[1], eps, tolerance);
+        std::vector<QPolicy> policies;
+        std::vector<AttackPolicy*> pointers;
+        policies.reserve(static_cast<size_t>(na));
+        for (int i = 0; i < na; ++i) policies.emplace_back(&nets[i], eps, tolerance);
+        for (QPolicy& p : policies) pointers.push_back(&p);
         rl::Rng explore(rl::DeriveSeed(s.seed, static_cast<uint64_t>(e), kExploreStream));
-        round[k] = RunAttackEpisode(
-            env.params, env.settings, env.rules, skills[omp_get_thread_num()].get(),
-            TrainingAttackStart(env, s.seed, e), {&p0, &p1}, true, &explore);
+        EpisodeOptions options;
+        options.record = true;
+        options.explore = &explore;
+        round[k] = RunAttackEpisode(env, skills[omp_get_thread_num()].get(),
+                                    TrainingAttackStart(env, s.seed, e), pointers, options);
       } catch (...) {
 #pragma omp critical(stormer_attack_train_error)
         if (!error) error = std::current_exception();
@@ -434,7 +390,7 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
     for (const AttackEpisodeResult& ep : round) {
       point_goals += ep.outcome == AttackOutcome::kGoal ? 1 : 0;
       ++point_episodes;
-      for (int i = 0; i < kNumAttackers; ++i) {
+      for (int i = 0; i < na; ++i) {
         r.transitions += static_cast<int64_t>(ep.transitions[i].size());
         if (nfq) {
           learners[i]->Add(ep.transitions[i]);
@@ -447,7 +403,7 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
     }
     r.episodes_done = end;
     if (nfq && (r.episodes_done % s.nfq_every == 0 || r.episodes_done == s.episodes)) {
-      for (int i = 0; i < kNumAttackers; ++i) {
+      for (int i = 0; i < na; ++i) {
         const int saved = omp_get_max_threads();
         omp_set_num_threads(threads);
         learners[i]->Iterate(s.nfq_iterations, &nets[i]);
@@ -456,13 +412,9 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
     }
     const bool point = r.episodes_done == next_point || r.episodes_done == s.episodes;
     if (point) {
-      const PolicyFactory learned = [&nets, tolerance]() {
-        AttackPolicies p;
-        for (int i = 0; i < kNumAttackers; ++i) {
-          p[i] = std::make_unique<QPolicy>(&nets[i], 0.0, tolerance);
-        }
-        return p;
-      };
+      const PolicyFactory learned = EachAttacker(na, [&nets, tolerance](int i) {
+        return std::make_unique<QPolicy>(&nets[static_cast<size_t>(i)], 0.0, tolerance);
+      });
       AttackEvalSettings e;
       e.set = 0;
       e.episodes = s.eval_episodes;
@@ -499,15 +451,15 @@ AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
   }
   r.wall_seconds = elapsed();
   const std::string status = r.stopped ? "interrupted" : "done";
-  std::array<rl::QNets, kNumAttackers> written = nets;
+  std::vector<rl::QNets> written = nets;
   if (s.keep_best && !best_nets.empty()) {
-    for (int i = 0; i < kNumAttackers; ++i) {
-      written[i] = rl::QNets(&map, std::vector<rl::Net>(best_nets.begin() + i * kNumMoves,
-                                                        best_nets.begin() + (i + 1) * kNumMoves));
+    for (int i = 0; i < na; ++i) {
+      written[i] = rl::QNets(
+          &map, std::vector<rl::Net>(best_nets.begin() + i * nm, best_nets.begin() + (i + 1) * nm));
     }
   }
   rl::SaveNetFile(s.out, MakeNetFile(s, env, map, written, r, status));
-  WriteCurves(s, r);
+  WriteCurves(s, env, r);
   return r;
 }
 

@@ -1,5 +1,6 @@
-// Learning the 2v1 / 2v2 attack (METHODS.md §3.5, §4, §5): two independent learners, each with
-// its own 23 per-move Q nets, learning from the same costs without seeing each other's choices.
+// Learning the attack (METHODS.md §3.5, §4, §5): one independent learner per attacker, each with
+// its own per-move Q nets (23 in 2v1 / 2v2), learning from the same costs without seeing each
+// other's choices.
 //
 // Learners:
 //   iql         online SMDP Q-learning, one gradient step per transition, step size lr
@@ -13,7 +14,7 @@
 //
 // Data flow per round: `batch` training episodes (TrainingAttackStart(seed, e)) are played in
 // parallel with the nets frozen, each with its own exploration stream; their transitions are
-// then applied in episode order (agent 0's, then agent 1's). So results are identical for any
+// then applied in episode order (agent 0's, then agent 1's, ...). So results are identical for any
 // thread count, and a run resumed from a checkpoint (taken at a round boundary) ends with exactly
 // the nets of an uninterrupted one. Every eval_every episodes the greedy policy is scored on the
 // progress set (held-out set 0, eval_episodes episodes): a learning-curve point, a checkpoint,
@@ -23,7 +24,7 @@
 // the nets of the curve point with the best progress-set rate (earliest on ties), a selection on
 // the progress set only, never on the benchmark set.
 //
-// Output: one net file with both agents' nets (agent 0's 23, then agent 1's), the curve as CSV
+// Output: one net file with every agent's nets (agent 0's, then agent 1's, ...), the curve as CSV
 // and SVG (with greedy's progress-set rate and the paper's rate as reference lines), and the
 // checkpoint.
 #pragma once
@@ -44,7 +45,7 @@ namespace stormer::tactics {
 
 /// Everything a training run is given.
 struct AttackTrainSettings {
-  std::string task = "2v1";            // 2v1 or 2v2
+  std::string task = "2v1";            // a task of the table (attack_task.h)
   std::string learner = "optimistic";  // iql, optimistic or nfq
   std::string preset = "v19";          // physics and the skills' nets
   std::string nets_dir;                // the skills' nets ("" = DataDir()/nets)
@@ -78,14 +79,6 @@ rl::SettingsTable<AttackTrainSettings> AttackTrainTable();
 /// Paths derived and values checked (std::invalid_argument / rl::SettingError naming the
 /// setting).
 AttackTrainSettings ResolveAttackTrainSettings(const AttackTrainSettings& settings);
-/// The environment of a task name ("2v1" / "2v2") on a preset.
-AttackEnv MakeAttackEnv(const std::string& task, const std::string& preset,
-                        const std::string& nets_dir);
-
-/// The paper's learned scoring rate of a task (0.85 / 0.55) and greedy's (0.35 / 0.10).
-double PaperLearnedRate(const std::string& task);
-double PaperGreedyRate(const std::string& task);
-
 /// Observers of a run.
 struct AttackTrainCallbacks {
   std::function<void(const rl::CurvePoint&)> progress;  // after each curve point's checkpoint
@@ -111,20 +104,5 @@ struct AttackTrainResult {
 /// which it will not overwrite).
 AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
                               const AttackTrainCallbacks& callbacks = {});
-
-/// Both agents' trained nets from a tactic net file, checked against the task and the learner
-/// that must have trained them (so that one learner's nets are never reported as another's);
-/// throws rl::FileError naming the file.
-struct AttackNets {
-  std::array<rl::QNets, kNumAttackers> agents;
-  rl::NetFile file;
-};
-AttackNets LoadAttackNets(const std::string& path, const AttackEnv& env, const rl::QFeatureMap* map,
-                          const std::string& learner);
-
-/// "tactic-<task>-<learner>-<preset label>.net" in nets_dir ("" = DataDir()/nets): the shipped
-/// nets the benchmark plays.
-std::string ShippedAttackNetPath(const std::string& nets_dir, const std::string& task,
-                                 const std::string& learner, const std::string& preset);
 
 }  // namespace stormer::tactics

@@ -1,164 +1,252 @@
-// The tactical moves and their execution by the skills (moves.h).
+// The tactical moves and their execution by the skills (moves.h): one table row per kind of move
+// (name, how many, mirror, start, command, end rule, skill).
 #include "tactics/moves.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "skills/common/skill_nets.h"
-#include "tactics/attack_task.h"
+#include "skills/kick/kick_def.h"
 
 namespace stormer::tactics {
+namespace {
 
-std::string MoveName(int m) {
-  if (m == kIntercept) return "intercept";
-  if (m >= kGo0 && m < kGo0 + kNumDirections) return "go-" + std::to_string(m - kGo0);
-  if (m == kWait) return "wait";
-  if (m == kPass) return "pass";
-  if (m == kShootLeft) return "shoot-left";
-  if (m == kShootMiddle) return "shoot-middle";
-  if (m == kShootRight) return "shoot-right";
-  if (m >= kDribble0 && m < kDribble0 + kNumDirections) {
-    return "dribble-" + std::to_string(m - kDribble0);
-  }
-  if (m == kHold) return "hold";
-  return "move-" + std::to_string(m);
+using Context = MoveContext;
+
+// Direction k mirrored at the x axis.
+int MirrorDirection(int k) { return (kNumDirections - k) % kNumDirections; }
+
+sim::Command TurnToBall(const sim::WorldState& w, int attacker) {
+  const sim::Player& p = w.players[attacker];
+  const double error = sim::NormalizeAngle((w.ball.pos - p.pos).Th() - p.body);
+  if (std::fabs(error) < sim::Deg2Rad(1.0)) return sim::Command::None();
+  return sim::Command::Turn(sim::Rad2Deg(error) * (1.0 + p.type.inertia_moment * p.vel.R()));
 }
 
-int MirrorMove(int m) {
-  if (m >= kGo0 && m < kGo0 + kNumDirections) return kGo0 + (kNumDirections - (m - kGo0)) % 8;
-  if (m >= kDribble0 && m < kDribble0 + kNumDirections) {
-    return kDribble0 + (kNumDirections - (m - kDribble0)) % 8;
+// A kick (pass or shot) towards the fixed direction and speed, while the ball is kickable.
+sim::Command KickCommand(const Context& c, const sim::WorldState& w, int attacker,
+                         const RunningMove& r, AttackSkills* skills) {
+  if (!sim::Kickable(*c.params, w, attacker)) return sim::Command::None();
+  return skills->kick.Command(w, attacker, r.direction, r.speed);
+}
+
+bool KickEnded(const Context& c, const sim::WorldState& w, int attacker, const RunningMove& r) {
+  return !sim::Kickable(*c.params, w, attacker) ||
+         w.cycle - r.start_cycle >= c.rules->kick_max_cycles;
+}
+
+// One kind of move.
+struct KindRow {
+  MoveKind kind;
+  const char* name;
+  // Fills what the move fixes at its start (the id, kind and start cycle are set already).
+  void (*start)(const Context&, const sim::WorldState&, int attacker, int index, RunningMove*);
+  sim::Command (*command)(const Context&, const sim::WorldState&, int attacker, const RunningMove&,
+                          AttackSkills*);
+  bool (*ended)(const Context&, const sim::WorldState&, int attacker, const RunningMove&);
+};
+
+// In MoveKind order.
+const KindRow kKinds[] = {
+    {MoveKind::kIntercept, "intercept",
+     [](const Context&, const sim::WorldState&, int, int, RunningMove*) {},
+     [](const Context&, const sim::WorldState& w, int a, const RunningMove&, AttackSkills* s) {
+       return s->intercept->Command(w, a);
+     },
+     [](const Context& c, const sim::WorldState& w, int a, const RunningMove& r) {
+       return sim::Kickable(*c.params, w, a) ||
+              w.cycle - r.start_cycle >= c.rules->intercept_max_cycles;
+     }},
+    {MoveKind::kGo, "go",
+     [](const Context& c, const sim::WorldState& w, int a, int k, RunningMove* r) {
+       r->direction = DirectionAngle(k);
+       r->target = w.players[a].pos + sim::Vec2::Polar(c.rules->go_distance, r->direction);
+     },
+     [](const Context&, const sim::WorldState& w, int a, const RunningMove& r, AttackSkills* s) {
+       return s->go->Command(w, a, r.target, NearestDefender(w, w.players[a].pos));
+     },
+     [](const Context& c, const sim::WorldState& w, int a, const RunningMove& r) {
+       return (w.players[a].pos - r.target).R() <= c.rules->go_tolerance ||
+              w.cycle - r.start_cycle >= c.rules->go_max_cycles;
+     }},
+    {MoveKind::kWait, "wait", [](const Context&, const sim::WorldState&, int, int, RunningMove*) {},
+     [](const Context&, const sim::WorldState& w, int a, const RunningMove&, AttackSkills*) {
+       return TurnToBall(w, a);
+     },
+     [](const Context& c, const sim::WorldState& w, int, const RunningMove& r) {
+       return w.cycle - r.start_cycle >= c.rules->wait_cycles;
+     }},
+    {MoveKind::kPass, "pass",
+     [](const Context& c, const sim::WorldState& w, int a, int j, RunningMove* r) {
+       int mates[kMaxAttackers];
+       SortedTeammates(w, c.num_attackers, a, mates);
+       const sim::Vec2 mate = w.players[mates[j]].pos;
+       const double d = (mate - w.ball.pos).R();
+       r->target = mate;
+       r->direction = (mate - w.ball.pos).Th();
+       r->speed = std::fmin(c.rules->kick_speed_max,
+                            c.rules->pass_arrival_speed + d * (1.0 - c.params->ball_decay));
+     },
+     KickCommand, KickEnded},
+    {MoveKind::kShoot, "shoot",
+     [](const Context& c, const sim::WorldState& w, int, int shot, RunningMove* r) {
+       r->target = {sim::kPitchHalfLength, ShotAimY(*c.params, *c.rules, shot)};
+       r->direction = (r->target - w.ball.pos).Th();
+       r->speed = c.rules->kick_speed_max;
+     },
+     KickCommand, KickEnded},
+    {MoveKind::kDribble, "dribble",
+     [](const Context& c, const sim::WorldState& w, int a, int k, RunningMove* r) {
+       r->direction = DirectionAngle(k);
+       r->target = w.players[a].pos + sim::Vec2::Polar(c.rules->dribble_distance, r->direction);
+     },
+     [](const Context&, const sim::WorldState& w, int a, const RunningMove& r, AttackSkills* s) {
+       return s->dribble->Command(w, a, r.direction);
+     },
+     [](const Context& c, const sim::WorldState& w, int a, const RunningMove& r) {
+       const sim::Player& p = w.players[a];
+       return w.cycle - r.start_cycle >= c.rules->dribble_max_cycles ||
+              (w.ball.pos - p.pos).R() > c.rules->dribble_lost_distance ||
+              (p.pos - r.target).R() <= c.rules->dribble_tolerance;
+     }},
+    {MoveKind::kHold, "hold", [](const Context&, const sim::WorldState&, int, int, RunningMove*) {},
+     [](const Context& c, const sim::WorldState& w, int a, const RunningMove& r, AttackSkills* s) {
+       const int opponent = NearestDefender(w, w.players[a].pos);
+       if (opponent < 0 || !sim::Kickable(*c.params, w, a)) return sim::Command::None();
+       return s->hold->Command(w, a, opponent, w.cycle - r.start_cycle);
+     },
+     [](const Context& c, const sim::WorldState& w, int a, const RunningMove& r) {
+       return w.cycle - r.start_cycle >= c.rules->hold_cycles || !sim::Kickable(*c.params, w, a);
+     }},
+};
+
+const KindRow& Row(MoveKind kind) { return kKinds[static_cast<int>(kind)]; }
+
+}  // namespace
+
+MoveSet::MoveSet(int num_attackers) : num_attackers_(num_attackers) {
+  if (num_attackers < 2 || num_attackers > kMaxAttackers) {
+    throw std::invalid_argument("moves: num_attackers must be in 2.." +
+                                std::to_string(kMaxAttackers));
   }
-  if (m == kShootLeft) return kShootRight;
-  if (m == kShootRight) return kShootLeft;
-  return m;
+  auto add = [this](MoveKind kind, int count) {
+    for (int i = 0; i < count; ++i) specs_.push_back({kind, i});
+  };
+  add(MoveKind::kIntercept, 1);
+  add(MoveKind::kGo, kNumDirections);
+  add(MoveKind::kWait, 1);
+  add(MoveKind::kPass, num_attackers - 1);
+  add(MoveKind::kShoot, kNumShots);
+  add(MoveKind::kDribble, kNumDirections);
+  add(MoveKind::kHold, 1);
+}
+
+int MoveSet::Id(MoveKind kind, int index) const {
+  for (int id = 0; id < size(); ++id) {
+    if (specs_[static_cast<size_t>(id)].kind == kind) return id + index;
+  }
+  return -1;
+}
+
+std::string MoveSet::Name(int id) const {
+  if (id < 0 || id >= size()) return "move-" + std::to_string(id);
+  const MoveSpec& m = specs_[static_cast<size_t>(id)];
+  const std::string name = Row(m.kind).name;
+  switch (m.kind) {
+    case MoveKind::kGo:
+    case MoveKind::kDribble:
+      return name + "-" + std::to_string(m.index);
+    case MoveKind::kPass:
+      return num_attackers_ == 2 ? name : name + "-" + std::to_string(m.index + 1);
+    case MoveKind::kShoot:
+      return name + (m.index == 0 ? "-left" : m.index == 1 ? "-middle" : "-right");
+    default:
+      return name;
+  }
+}
+
+int MoveSet::Mirror(int id) const {
+  if (id < 0 || id >= size()) return id;
+  const MoveSpec& m = specs_[static_cast<size_t>(id)];
+  switch (m.kind) {
+    case MoveKind::kGo:
+    case MoveKind::kDribble:
+      return Id(m.kind, MirrorDirection(m.index));
+    case MoveKind::kShoot:
+      return Id(m.kind, kNumShots - 1 - m.index);
+    default:
+      return id;
+  }
 }
 
 double DirectionAngle(int k) { return sim::NormalizeAngle(k * (sim::kPi / 4.0)); }
 
-sim::Vec2 ShotTarget(const sim::Params& params, const MoveRules& rules, int m) {
+double ShotAimY(const sim::Params& params, const MoveRules& rules, int shot) {
   const double y = 0.5 * params.goal_width - rules.shot_post_offset;
-  if (m == kShootLeft) return {sim::kPitchHalfLength, y};
-  if (m == kShootRight) return {sim::kPitchHalfLength, -y};
-  return kAttackGoal;
+  return shot == 0 ? y : shot == 2 ? -y : 0.0;
 }
 
-std::unique_ptr<AttackSkills> AttackSkills::Load(const sim::Params& params,
-                                                 const std::string& preset,
-                                                 const std::string& nets_dir) {
+std::shared_ptr<const AttackSkillNets> AttackSkillNets::Load(const sim::Params& params,
+                                                             const std::string& preset,
+                                                             const std::string& nets_dir) {
   const std::string label = skills::PresetLabel(preset);
-  std::unique_ptr<AttackSkills> s(
-      new AttackSkills(skills::KickSkill::Load(params, label, nets_dir)));
+  auto n = std::make_shared<AttackSkillNets>();
+  for (int c = 0; c < skills::kNumKickSpeedClasses; ++c) {
+    n->kick_encodings[c] = skills::KickEncoding::kK5;
+    if (!skills::KickClassFeasible(params, c)) continue;
+    const std::string task = skills::KickTaskName(c);
+    const std::string path = skills::SkillNetPath(nets_dir, task, label);
+    rl::NetFile file = skills::LoadSkillNetFile(path, params, task);
+    n->kick_encodings[c] = skills::KickNetEncoding(file, path);
+    skills::CheckSkillNets(
+        file, skills::KickMdp(params, skills::KickClassMdpSettings(c, n->kick_encodings[c])), path);
+    n->kick[c] = std::move(file.nets);
+  }
   auto load = [&](const std::string& task, const auto& mdp) {
     const std::string path = skills::SkillNetPath(nets_dir, task, label);
     rl::NetFile file = skills::LoadSkillNetFile(path, params, task);
     skills::CheckSkillNets(file, mdp, path);
     return std::move(file.nets);
   };
-  s->intercept = std::make_unique<skills::InterceptSkill>(
-      params, load("intercept", skills::InterceptMdp(params)));
-  s->go = std::make_unique<skills::GoToPositionSkill>(
-      params, load("go-to-position", skills::GoToPositionMdp(params)));
-  const skills::DribbleMdpSettings dribble;
-  s->dribble = std::make_unique<skills::DribbleSkill>(
-      params, dribble, load("dribble", skills::DribbleMdp(params, dribble)));
-  const skills::HoldBallMdpSettings hold;
-  s->hold = std::make_unique<skills::HoldBallSkill>(
-      params, hold, load("hold-ball", skills::HoldBallMdp(params, hold)));
+  n->intercept = load("intercept", skills::InterceptMdp(params));
+  n->go = load("go-to-position", skills::GoToPositionMdp(params));
+  n->dribble = load("dribble", skills::DribbleMdp(params, skills::DribbleMdpSettings{}));
+  n->hold = load("hold-ball", skills::HoldBallMdp(params, skills::HoldBallMdpSettings{}));
+  return n;
+}
+
+std::unique_ptr<AttackSkills> AttackSkills::Make(const sim::Params& params,
+                                                 const AttackSkillNets& nets) {
+  std::unique_ptr<AttackSkills> s(
+      new AttackSkills(skills::KickSkill(params, nets.kick, nets.kick_encodings)));
+  s->intercept = std::make_unique<skills::InterceptSkill>(params, nets.intercept);
+  s->go = std::make_unique<skills::GoToPositionSkill>(params, nets.go);
+  s->dribble =
+      std::make_unique<skills::DribbleSkill>(params, skills::DribbleMdpSettings{}, nets.dribble);
+  s->hold =
+      std::make_unique<skills::HoldBallSkill>(params, skills::HoldBallMdpSettings{}, nets.hold);
   return s;
 }
 
-int NearestDefender(const sim::WorldState& w, sim::Vec2 point) {
-  int best = -1;
-  double best_d = 0.0;
-  for (int d = kFirstDefender; d < w.num_players; ++d) {
-    const double dist = (w.players[d].pos - point).R();
-    if (best < 0 || dist < best_d) {
-      best = d;
-      best_d = dist;
-    }
-  }
-  return best;
-}
-
-RunningMove StartMove(const sim::Params& params, const MoveRules& rules, const sim::WorldState& w,
-                      int attacker, int move) {
+RunningMove StartMove(const MoveContext& c, const sim::WorldState& w, int attacker, int move) {
   RunningMove r;
   r.move = move;
   r.start_cycle = w.cycle;
-  const sim::Player& p = w.players[attacker];
-  if (move >= kGo0 && move < kGo0 + kNumDirections) {
-    r.direction = DirectionAngle(move - kGo0);
-    r.target = p.pos + sim::Vec2::Polar(rules.go_distance, r.direction);
-  } else if (move >= kDribble0 && move < kDribble0 + kNumDirections) {
-    r.direction = DirectionAngle(move - kDribble0);
-    r.target = p.pos + sim::Vec2::Polar(rules.dribble_distance, r.direction);
-  } else if (move == kPass) {
-    const sim::Vec2 mate = w.players[attacker == 0 ? 1 : 0].pos;
-    const double d = (mate - w.ball.pos).R();
-    r.target = mate;
-    r.direction = (mate - w.ball.pos).Th();
-    r.speed =
-        std::fmin(rules.kick_speed_max, rules.pass_arrival_speed + d * (1.0 - params.ball_decay));
-  } else if (move >= kShootLeft && move <= kShootRight) {
-    r.target = ShotTarget(params, rules, move);
-    r.direction = (r.target - w.ball.pos).Th();
-    r.speed = rules.kick_speed_max;
-  }
+  const MoveSpec& spec = (*c.moves)[move];
+  r.kind = spec.kind;
+  Row(spec.kind).start(c, w, attacker, spec.index, &r);
   return r;
 }
 
-sim::Command MoveCommand(const sim::Params& params, const MoveRules& rules,
-                         const sim::WorldState& w, int attacker, const RunningMove& r,
-                         AttackSkills* skills) {
-  (void)rules;
-  const int m = r.move;
-  if (m == kIntercept) return skills->intercept->Command(w, attacker);
-  if (m >= kGo0 && m < kGo0 + kNumDirections) {
-    return skills->go->Command(w, attacker, r.target, NearestDefender(w, w.players[attacker].pos));
-  }
-  if (m == kWait) {
-    const sim::Player& p = w.players[attacker];
-    const double error = sim::NormalizeAngle((w.ball.pos - p.pos).Th() - p.body);
-    if (std::fabs(error) < sim::Deg2Rad(1.0)) return sim::Command::None();
-    return sim::Command::Turn(sim::Rad2Deg(error) * (1.0 + p.type.inertia_moment * p.vel.R()));
-  }
-  if (m == kPass || (m >= kShootLeft && m <= kShootRight)) {
-    if (!sim::Kickable(params, w, attacker)) return sim::Command::None();
-    return skills->kick.Command(w, attacker, r.direction, r.speed);
-  }
-  if (m >= kDribble0 && m < kDribble0 + kNumDirections) {
-    return skills->dribble->Command(w, attacker, r.direction);
-  }
-  if (m == kHold) {
-    const int opponent = NearestDefender(w, w.players[attacker].pos);
-    if (opponent < 0 || !sim::Kickable(params, w, attacker)) return sim::Command::None();
-    return skills->hold->Command(w, attacker, opponent, w.cycle - r.start_cycle);
-  }
-  return sim::Command::None();
+sim::Command MoveCommand(const MoveContext& c, const sim::WorldState& w, int attacker,
+                         const RunningMove& r, AttackSkills* skills) {
+  if (r.move < 0) return sim::Command::None();
+  return Row(r.kind).command(c, w, attacker, r, skills);
 }
 
-bool MoveEnded(const sim::Params& params, const MoveRules& rules, const sim::WorldState& w,
-               int attacker, const RunningMove& r) {
-  const int m = r.move;
-  const int elapsed = w.cycle - r.start_cycle;
-  const sim::Player& p = w.players[attacker];
-  if (m == kIntercept) {
-    return sim::Kickable(params, w, attacker) || elapsed >= rules.intercept_max_cycles;
-  }
-  if (m >= kGo0 && m < kGo0 + kNumDirections) {
-    return (p.pos - r.target).R() <= rules.go_tolerance || elapsed >= rules.go_max_cycles;
-  }
-  if (m == kWait) return elapsed >= rules.wait_cycles;
-  if (m == kPass || (m >= kShootLeft && m <= kShootRight)) {
-    return !sim::Kickable(params, w, attacker) || elapsed >= rules.kick_max_cycles;
-  }
-  if (m >= kDribble0 && m < kDribble0 + kNumDirections) {
-    return elapsed >= rules.dribble_max_cycles ||
-           (w.ball.pos - p.pos).R() > rules.dribble_lost_distance ||
-           (p.pos - r.target).R() <= rules.dribble_tolerance;
-  }
-  if (m == kHold) return elapsed >= rules.hold_cycles || !sim::Kickable(params, w, attacker);
-  return true;
+bool MoveEnded(const MoveContext& c, const sim::WorldState& w, int attacker, const RunningMove& r) {
+  if (r.move < 0) return true;
+  return Row(r.kind).ended(c, w, attacker, r);
 }
 
 }  // namespace stormer::tactics

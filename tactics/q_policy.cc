@@ -1,4 +1,6 @@
-// The learned tactical policy over Q nets (attack_policy.h).
+// The learned tactical policy over Q nets, and the tactic net files it reads (attack_policy.h).
+#include "libio/files.h"
+#include "librl/text.h"
 #include "tactics/attack_policy.h"
 
 namespace stormer::tactics {
@@ -11,6 +13,46 @@ int QPolicy::Choose(const AttackDecision& d, rl::Rng* rng) {
     return evaluator_.EpsilonGreedy(d.obs->v, epsilon_, rng, d.previous_move, tolerance_);
   }
   return evaluator_.Greedy(d.obs->v, nullptr, d.previous_move, tolerance_);
+}
+
+AttackNets LoadAttackNets(const std::string& path, const AttackEnv& env, const rl::QFeatureMap* map,
+                          const std::string& learner) {
+  AttackNets out;
+  out.file = rl::LoadNetFile(path);
+  const rl::NetFile& f = out.file;
+  auto fail = [&](const std::string& what) { throw rl::FileError(path, what); };
+  if (f.Metadata("kind") != "tactic")
+    fail("not a tactic net file (kind '" + io::Clip(f.Metadata("kind")) + "')");
+  const std::string task = AttackTaskName(env.settings);
+  if (f.Metadata("task") != task) {
+    fail("nets of task '" + io::Clip(f.Metadata("task")) + "', this is " + task);
+  }
+  if (f.Metadata("learner") != learner) {
+    fail("nets of learner '" + io::Clip(f.Metadata("learner")) + "', expected " + learner);
+  }
+  if (f.params_hash != sim::ParamsHash(env.params)) {
+    fail("trained under other physics (params hash " + rl::HexText(f.params_hash) + ", this is " +
+         rl::HexText(sim::ParamsHash(env.params)) + ")");
+  }
+  if (f.Metadata("attack_settings") != DescribeAttackSettings(env.settings)) {
+    fail("trained on another attack task: " + io::Clip(f.Metadata("attack_settings")));
+  }
+  const int per_agent = map->NumActions();
+  const int agents = env.num_attackers();
+  if (static_cast<int>(f.nets.size()) != per_agent * agents) {
+    fail("holds " + std::to_string(f.nets.size()) + " nets, expected " +
+         std::to_string(per_agent * agents));
+  }
+  out.agents.resize(static_cast<size_t>(agents));
+  for (int i = 0; i < agents; ++i) {
+    std::vector<rl::Net> nets(f.nets.begin() + i * per_agent, f.nets.begin() + (i + 1) * per_agent);
+    try {
+      out.agents[i] = rl::QNets(map, std::move(nets));
+    } catch (const std::invalid_argument& e) {
+      fail(e.what());
+    }
+  }
+  return out;
 }
 
 }  // namespace stormer::tactics

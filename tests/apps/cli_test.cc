@@ -97,7 +97,10 @@ TEST(CliTest, TacticsToolsRejectBadInput) {
   ExpectBadInput("train-2v1 --hidden 16,x", "--hidden");
   ExpectBadInput("train-2v1 --task 2v2", "--task");
   ExpectBadInput("train-2v1 --resume --checkpoint /nonexistent/x.ckpt", "/nonexistent/x.ckpt");
-  ExpectBadInput("train-ppq --task 3v3", "--task");
+  ExpectBadInput("train-ppq --task 5v1", "--task");
+  ExpectBadInput("train-attack --task 5v1", "--task");
+  ExpectBadInput("train-attack --task 3v2 --learner sarsa", "--learner");
+  ExpectBadInput("benchmark --tactics --tasks 2v1,5v1", "--tasks");
   ExpectBadInput("train-ppq --situations 1", "--situations");
   ExpectBadInput("benchmark --tactics --rcg-episodes -1", "--rcg-episodes");
   ExpectBadInput("benchmark --tactics --nets-dir /nonexistent", "/nonexistent");

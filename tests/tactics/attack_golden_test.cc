@@ -14,7 +14,7 @@
 #include "librl/net_file.h"
 #include "tactics/attack_bench.h"
 #include "tactics/attack_train.h"
-#include "tactics/ppq.h"
+#include "tactics/ppq_train.h"
 #include "tests/librl/temp_path.h"
 
 namespace stormer::tactics {

@@ -11,6 +11,7 @@
 #include "tactics/attack_episode.h"
 #include "tactics/attack_eval.h"
 #include "tactics/attack_observation.h"
+#include "tactics/attack_policy.h"
 #include "tests/skills/common/sampler_corners.h"
 
 namespace stormer::tactics {
@@ -65,7 +66,7 @@ TEST(AttackStart, SatisfiesTheSamplerRulesAndIsDeterministic) {
         for (int j = i + 1; j < w.num_players; ++j) {
           EXPECT_GE((w.players[i].pos - w.players[j].pos).R(), s.min_separation);
         }
-        if (i >= kFirstDefender) {
+        if (i >= s.num_attackers) {
           EXPECT_GE((w.players[i].pos - w.ball.pos).R(), s.def_ball_min_dist);
           // On the ball-goal segment's band: the projection is a fraction in range.
           const sim::Vec2 to_goal = kAttackGoal - w.ball.pos;
@@ -80,9 +81,52 @@ TEST(AttackStart, SatisfiesTheSamplerRulesAndIsDeterministic) {
                SampleAttackStart(p, Settings(1), 2, 99));
 }
 
+// The larger tasks: every further attacker is placed by A2's rule, every further defender by
+// D2's, and the 2-attacker draws are untouched (the 2v2 start of a seed is the same world as
+// before: pinned by the golden benchmark rows).
+TEST(AttackStart, LargerTasksPlaceFurtherAttackersLikeA2AndDefendersLikeD2) {
+  const sim::Params p = V19();
+  for (const char* name : {"3v2", "3v3", "4v3"}) {
+    const AttackSettings s = FindAttackTask(name).Settings();
+    for (uint64_t seed = 0; seed < 200; ++seed) {
+      const sim::WorldState w = SampleAttackStart(p, s, seed, 5);
+      ASSERT_EQ(w.num_players, s.num_attackers + s.num_defenders);
+      EXPECT_EQ(BallHolder(p, w), 0);
+      for (int i = 1; i < s.num_attackers; ++i) {
+        EXPECT_EQ(w.players[i].side, sim::Side::kLeft);
+        const double d = (w.players[i].pos - w.players[0].pos).R();
+        EXPECT_GE(d, s.a2_dist_min - 1e-9);
+        EXPECT_LE(d, s.a2_dist_max + 1e-9);
+        EXPECT_GT(w.players[i].pos.x, 0.0);
+      }
+      for (int i = s.num_attackers; i < w.num_players; ++i) {
+        EXPECT_EQ(w.players[i].side, sim::Side::kRight);
+        EXPECT_GE((w.players[i].pos - w.ball.pos).R(), s.def_ball_min_dist);
+        const sim::Vec2 to_goal = kAttackGoal - w.ball.pos;
+        const double f = (w.players[i].pos - w.ball.pos).Dot(to_goal) / to_goal.R2();
+        EXPECT_GE(f, s.def_fraction_min - 1e-9);
+        EXPECT_LE(f, s.def_fraction_max + 1e-9);
+      }
+      for (int i = 0; i < w.num_players; ++i) {
+        for (int j = i + 1; j < w.num_players; ++j) {
+          EXPECT_GE((w.players[i].pos - w.players[j].pos).R(), s.min_separation);
+        }
+      }
+    }
+  }
+}
+
 TEST(AttackStart, BadSettingsAreRefused) {
   AttackSettings s;
-  s.num_defenders = 3;
+  s.num_defenders = kMaxDefenders + 1;
+  EXPECT_THROW(ValidateAttackSettings(s), std::invalid_argument);
+  s = AttackSettings{};
+  s.num_defenders = 0;
+  EXPECT_THROW(ValidateAttackSettings(s), std::invalid_argument);
+  s = AttackSettings{};
+  s.num_attackers = 1;
+  EXPECT_THROW(ValidateAttackSettings(s), std::invalid_argument);
+  s.num_attackers = kMaxAttackers + 1;
   EXPECT_THROW(ValidateAttackSettings(s), std::invalid_argument);
   s = AttackSettings{};
   s.def_fraction_max = 1.5;
@@ -204,10 +248,10 @@ class ScriptPolicy : public AttackPolicy {
   explicit ScriptPolicy(std::vector<int> script) : script_(std::move(script)) {}
   int Choose(const AttackDecision& d, rl::Rng*) override {
     decisions.push_back(d.world->cycle);
-    if (next_ < script_.size() && IsBallMove(script_[next_]) == d.obs->has_ball) {
+    if (next_ < script_.size() && MoveSet::IsBallMove(script_[next_]) == d.obs->has_ball) {
       return script_[next_++];
     }
-    return d.obs->has_ball ? kHold : kWait;
+    return d.obs->has_ball ? MoveSet(2).Id(MoveKind::kHold) : kWait;
   }
   std::vector<int> decisions;
 
@@ -217,11 +261,9 @@ class ScriptPolicy : public AttackPolicy {
 };
 
 TEST(AttackEpisode, APassReceptionEndsBothMovesAtOnce) {
-  const sim::Params p = V19();
-  AttackEnv env;
-  env.params = p;
-  env.settings = Settings(1);
-  std::unique_ptr<AttackSkills> skills = env.LoadSkills();
+  const AttackEnv env = MakeAttackEnv("2v1", "v19", "");
+  const sim::Params& p = env.params;
+  std::unique_ptr<AttackSkills> skills = env.MakeSkills();
   // A1 at (30, 5) with the ball, A2 at (30, -5), the defender far away behind them.
   sim::WorldState w = Scene(p, {30, 5}, {30, -5}, {{0.0, 30.0}}, {30.6, 5.0});
   w.players[0].body = -sim::kPi / 2;  // facing the teammate
@@ -232,8 +274,11 @@ TEST(AttackEpisode, APassReceptionEndsBothMovesAtOnce) {
   hooks.on_cycle = [&](const sim::WorldState& s) {
     if (reception < 0 && BallHolder(p, s) == 1) reception = s.cycle;
   };
-  const AttackEpisodeResult r = RunAttackEpisode(p, env.settings, env.rules, skills.get(), w,
-                                                 {&passer, &receiver}, true, nullptr, &hooks);
+  EpisodeOptions options;
+  options.record = true;
+  options.hooks = &hooks;
+  AttackPolicy* const policies[] = {&passer, &receiver};
+  const AttackEpisodeResult r = RunAttackEpisode(env, skills.get(), w, policies, options);
   ASSERT_GT(reception, 0) << "the pass never arrived";
   EXPECT_EQ(r.passes, 1);
   // Both decide in the reception cycle.
@@ -246,7 +291,7 @@ TEST(AttackEpisode, APassReceptionEndsBothMovesAtOnce) {
   EXPECT_TRUE(decided_at(passer, reception));
   EXPECT_TRUE(decided_at(receiver, reception));
   // The recorded transitions chain: each one's next observation is the next one's start.
-  for (int i = 0; i < kNumAttackers; ++i) {
+  for (int i = 0; i < env.num_attackers(); ++i) {
     const auto& ts = r.transitions[i];
     ASSERT_FALSE(ts.empty());
     for (size_t k = 0; k + 1 < ts.size(); ++k) {
@@ -264,34 +309,44 @@ TEST(AttackEpisode, APassReceptionEndsBothMovesAtOnce) {
 // Chooses uniformly among the legal moves (the episode's exploration stream).
 class RandomPolicy : public AttackPolicy {
  public:
+  explicit RandomPolicy(int num_moves) : num_moves_(num_moves) {}
   int Choose(const AttackDecision& d, rl::Rng* rng) override {
     const int first = d.obs->has_ball ? kPass : 0;
-    const int count = d.obs->has_ball ? kNumMoves - kPass : kPass;
+    const int count = d.obs->has_ball ? num_moves_ - kPass : kPass;
     return first + rng->UniformInt(count);
   }
+
+ private:
+  int num_moves_;
 };
 
-TEST(AttackEpisode, EveryPolicyPlaysEveryEpisodeToAnEnd) {
-  AttackEnv env;
-  env.params = V19();
-  for (int nd : {1, 2}) {
-    env.settings = Settings(nd);
-    std::unique_ptr<AttackSkills> skills = env.LoadSkills();
-    GreedyPolicy g0(env.params, env.settings), g1(env.params, env.settings);
-    RandomPolicy r0, r1;
+// Every task of the table: greedy and random moves play every episode to an end, with every
+// attacker deciding and the transitions of each attacker recorded.
+TEST(AttackEpisode, EveryPolicyPlaysEveryEpisodeToAnEndInEveryTask) {
+  for (const AttackTask& task : AttackTasks()) {
+    const AttackEnv env = MakeAttackEnv(task.name, "v19", "");
+    const int na = env.num_attackers();
+    std::unique_ptr<AttackSkills> skills = env.MakeSkills();
+    const AttackPolicies greedy =
+        EachAttacker(na, [&env](int) { return std::make_unique<GreedyPolicy>(env); })();
+    const AttackPolicies random = EachAttacker(
+        na, [&env](int) { return std::make_unique<RandomPolicy>(env.moves.size()); })();
     for (int i = 0; i < 40; ++i) {
       const sim::WorldState start = HeldOutAttackStart(env, 3, i);
+      ASSERT_EQ(start.num_players, task.num_attackers + task.num_defenders);
       rl::Rng rng(i, 5);
-      for (int which = 0; which < 2; ++which) {
-        const std::array<AttackPolicy*, 2> pol = which == 0
-                                                     ? std::array<AttackPolicy*, 2>{&g0, &g1}
-                                                     : std::array<AttackPolicy*, 2>{&r0, &r1};
-        const AttackEpisodeResult r = RunAttackEpisode(env.params, env.settings, env.rules,
-                                                       skills.get(), start, pol, true, &rng);
-        EXPECT_NE(r.outcome, AttackOutcome::kRunning);
+      for (const AttackPolicies* pol : {&greedy, &random}) {
+        EpisodeOptions options;
+        options.record = true;
+        options.explore = &rng;
+        const AttackEpisodeResult r =
+            RunAttackEpisode(env, skills.get(), start, PolicyPointers(*pol), options);
+        EXPECT_NE(r.outcome, AttackOutcome::kRunning) << task.name;
         EXPECT_GE(r.cycles, 1);
         EXPECT_LE(r.cycles, env.settings.max_cycles);
-        EXPECT_GE(r.decisions, 2);
+        EXPECT_GE(r.decisions, na);
+        ASSERT_EQ(static_cast<int>(r.transitions.size()), na);
+        for (const auto& ts : r.transitions) EXPECT_FALSE(ts.empty()) << task.name;
         const bool goal = r.outcome == AttackOutcome::kGoal;
         EXPECT_DOUBLE_EQ(r.cost, env.settings.step_cost * r.cycles + (goal ? 0.0 : 1.0));
       }
@@ -300,14 +355,9 @@ TEST(AttackEpisode, EveryPolicyPlaysEveryEpisodeToAnEnd) {
 }
 
 TEST(AttackEval, IsIdenticalForAnyThreadCount) {
-  AttackEnv env;
-  env.params = V19();
-  env.settings = Settings(2);
-  const PolicyFactory greedy = [&env]() {
-    AttackPolicies p;
-    for (auto& q : p) q = std::make_unique<GreedyPolicy>(env.params, env.settings);
-    return p;
-  };
+  const AttackEnv env = MakeAttackEnv("3v2", "v19", "");
+  const PolicyFactory greedy = EachAttacker(
+      env.num_attackers(), [&env](int) { return std::make_unique<GreedyPolicy>(env); });
   AttackEvalSettings e;
   e.episodes = 60;
   e.threads = 1;
@@ -354,10 +404,11 @@ TEST(AttackTaskTest, StartSamplerGivesUpOnSettingsNoPlacementMeets) {
     SampleAttackStart(V19(), s, 1, 1);
     ADD_FAILURE() << "no StartStateError";
   } catch (const skills::StartStateError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "attack start sampler: no start state in 100000 draws (every player inside the "
-              "pitch, attacker 2 in the attacking half, players at least min_separation = 2 m "
-              "apart and defenders at least def_ball_min_dist = 10 m from the ball)");
+    EXPECT_EQ(
+        std::string(e.what()),
+        "attack start sampler: no start state in 100000 draws (every player inside the "
+        "pitch, every attacker but A1 in the attacking half, players at least min_separation = 2 m "
+        "apart and defenders at least def_ball_min_dist = 10 m from the ball)");
   }
 }
 

@@ -14,7 +14,7 @@
 #include "librl/binary_io.h"
 #include "librl/checkpoint.h"
 #include "tactics/attack_bench.h"
-#include "tactics/ppq.h"
+#include "tactics/ppq_train.h"
 #include "tests/librl/temp_path.h"
 
 namespace stormer::tactics {
@@ -168,7 +168,8 @@ TEST(AttackTrain, TheNetFileHoldsBothAgentsAndLoadsForItsTaskOnly) {
   const AttackEnv env = MakeAttackEnv("2v1", "v19", "");
   const AttackFeatureMap map(env.params, env.settings, env.rules);
   const AttackNets nets = LoadAttackNets(s.out, env, &map, "iql");
-  EXPECT_EQ(nets.agents[0].num_actions(), kNumMoves);
+  ASSERT_EQ(nets.agents.size(), 2u);
+  EXPECT_EQ(nets.agents[0].num_actions(), 23);
   EXPECT_EQ(nets.file.Metadata("learner"), "iql");
   const AttackEnv other = MakeAttackEnv("2v2", "v19", "");
   const AttackFeatureMap other_map(other.params, other.settings, other.rules);
@@ -190,7 +191,10 @@ TEST(AttackTrain, BadSettingsAreRefused) {
   EXPECT_THROW(rl::FindSetting(table, "learner").set(&s, "sarsa"), rl::SettingError);
   EXPECT_THROW(rl::FindSetting(table, "hidden").set(&s, "0"), rl::SettingError);
   EXPECT_THROW(rl::FindSetting(table, "episodes").set(&s, "nan"), rl::SettingError);
-  EXPECT_THROW(MakeAttackEnv("3v3", "v19", ""), std::invalid_argument);
+  EXPECT_THROW(MakeAttackEnv("5v1", "v19", ""), std::invalid_argument);
+  EXPECT_THROW(rl::FindSetting(table, "task").set(&s, "5v1"), rl::SettingError);
+  rl::FindSetting(table, "task").set(&s, "3v2");
+  EXPECT_EQ(s.task, "3v2");
 }
 
 TEST(Ppq, TrainsLoadsAndIsIdenticalForAnyThreadCount) {
@@ -213,11 +217,8 @@ TEST(Ppq, TrainsLoadsAndIsIdenticalForAnyThreadCount) {
   const PpqNets nets = LoadPpqNets(dir + "/a.net", env);
   EXPECT_EQ(nets.threshold, a.nets.threshold);
   // The policy plays held-out episodes to their ends with legal moves (the episode checks).
-  const PolicyFactory factory = [&env, &nets]() {
-    AttackPolicies p;
-    for (auto& q : p) q = std::make_unique<PpqPolicy>(env, &nets);
-    return p;
-  };
+  const PolicyFactory factory =
+      EachAttacker(2, [&env, &nets](int) { return std::make_unique<PpqPolicy>(env, &nets); });
   AttackEvalSettings e;
   e.episodes = 10;
   const AttackEvalResult r = EvaluateAttack(env, factory, e);
@@ -225,6 +226,45 @@ TEST(Ppq, TrainsLoadsAndIsIdenticalForAnyThreadCount) {
   const AttackEnv other = MakeAttackEnv("2v2", "v19", "");
   EXPECT_THROW(LoadPpqNets(dir + "/a.net", other), rl::FileError);
   EXPECT_THROW(LoadPpqNets(dir + "/missing.net", env), rl::FileError);
+  std::filesystem::remove_all(dir);
+}
+
+// Three attackers: every learner trains one agent of 24 move nets (a pass to each teammate) per
+// attacker, the same for any thread count, and PPQ fits 14 success nets.
+TEST(AttackTrain, ThreeAttackersTrainOneAgentPerAttacker) {
+  const std::string dir = rl::testing::TempPath("tactics", "attack_train_3v2");
+  std::filesystem::create_directories(dir + "/t1");
+  std::filesystem::create_directories(dir + "/t2");
+  const AttackEnv env = MakeAttackEnv("3v2", "v19", "");
+  const AttackFeatureMap map(env.params, env.settings, env.rules);
+  EXPECT_EQ(map.NumActions(), 24);
+  for (const std::string learner : {"iql", "optimistic", "nfq"}) {
+    AttackTrainSettings one = Tiny(learner, dir + "/t1");
+    one.task = "3v2";
+    one.threads = 1;
+    AttackTrainSettings two = one;
+    two.threads = 2;
+    two.out = dir + "/t2/" + learner + ".net";
+    TrainAttack(one);
+    TrainAttack(two);
+    EXPECT_EQ(NetsOf(one.out), NetsOf(two.out)) << learner;
+    const AttackNets nets = LoadAttackNets(one.out, env, &map, learner);
+    ASSERT_EQ(nets.agents.size(), 3u);
+    EXPECT_EQ(nets.file.Metadata("agents"), "3");
+    EXPECT_EQ(nets.file.Metadata("moves"), "24");
+    EXPECT_EQ(nets.file.nets.size(), 72u);
+  }
+  PpqTrainSettings p;
+  p.task = "3v2";
+  p.situations = 30;
+  p.epochs = 10;
+  p.eval_episodes = 6;
+  p.out = dir + "/ppq.net";
+  const PpqTrainResult r = TrainPpq(p);
+  ASSERT_EQ(r.positive_rate.size(), 14u);
+  const PpqNets nets = LoadPpqNets(p.out, env);
+  EXPECT_EQ(nets.nets.size(), 14u);
+  EXPECT_THROW(LoadPpqNets(p.out, MakeAttackEnv("2v2", "v19", "")), rl::FileError);
   std::filesystem::remove_all(dir);
 }
 

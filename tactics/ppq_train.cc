@@ -1,5 +1,5 @@
-// The PPQ tactic and the training of its success nets (ppq.h).
-#include "tactics/ppq.h"
+// Training the PPQ success nets (ppq_train.h).
+#include "tactics/ppq_train.h"
 
 #include <omp.h>
 
@@ -16,7 +16,7 @@
 #include "librl/text.h"
 #include "libsim/step.h"
 #include "skills/common/skill_nets.h"
-#include "tactics/attack_train.h"
+#include "tactics/attack_eval.h"
 
 namespace stormer::tactics {
 namespace {
@@ -30,16 +30,17 @@ const double kThresholds[] = {0.8, 0.85, 0.9, 0.95, 0.98};
 class ExplorePolicy : public AttackPolicy {
  public:
   ExplorePolicy(const AttackEnv& env, double explore)
-      : greedy_(env.params, env.settings, env.rules), explore_(explore) {}
+      : greedy_(env), num_ball_moves_(env.moves.num_ball_moves()), explore_(explore) {}
   int Choose(const AttackDecision& d, rl::Rng* rng) override {
     if (rng->Uniform() < explore_) {
-      return d.obs->has_ball ? kPass + rng->UniformInt(kNumBallMoves) : rng->UniformInt(kPass);
+      return d.obs->has_ball ? kPass + rng->UniformInt(num_ball_moves_) : rng->UniformInt(kPass);
     }
     return greedy_.Choose(d, rng);
   }
 
  private:
   GreedyPolicy greedy_;
+  int num_ball_moves_;
   double explore_;
 };
 
@@ -48,24 +49,30 @@ struct Situation {
   int holder = 0;
 };
 
-// Executes field-frame with-ball move `move` of `holder` alone and labels it (see ppq.h).
+// Executes field-frame with-ball move `move` of `holder` alone and labels it (see ppq_policy.h).
 bool LabelMove(const AttackEnv& env, AttackSkills* skills, sim::WorldState w, int holder, int move,
                int max_cycles) {
   const sim::Params& p = env.params;
-  const int mate = holder == 0 ? 1 : 0;
-  RunningMove running = StartMove(p, env.rules, w, holder, move);
+  const MoveContext context = env.move_context();
+  const int na = env.num_attackers();
+  const MoveSpec spec = env.moves[move];
+  const bool pass = spec.kind == MoveKind::kPass;
+  const bool shot = spec.kind == MoveKind::kShoot;
+  // A pass's receiver: the teammate it aims at (the others only wait).
+  int mates[kMaxAttackers];
+  SortedTeammates(w, na, holder, mates);
+  const int mate = pass ? mates[spec.index] : -1;
+  RunningMove running = StartMove(context, w, holder, move);
   RunningMove mate_move;
   bool ended = false;
   sim::Command commands[sim::WorldState::kMaxPlayers];
-  const bool pass = move == kPass;
-  const bool shot = move >= kShootLeft && move <= kShootRight;
   for (int t = 0; t < max_cycles; ++t) {
-    commands[holder] =
-        ended ? sim::Command::None() : MoveCommand(p, env.rules, w, holder, running, skills);
-    commands[mate] = mate_move.move == kIntercept
-                         ? MoveCommand(p, env.rules, w, mate, mate_move, skills)
-                         : sim::Command::None();
-    for (int d = kFirstDefender; d < w.num_players; ++d) {
+    for (int i = 0; i < na; ++i) commands[i] = sim::Command::None();
+    if (!ended) commands[holder] = MoveCommand(context, w, holder, running, skills);
+    if (mate >= 0 && mate_move.move == kIntercept) {
+      commands[mate] = MoveCommand(context, w, mate, mate_move, skills);
+    }
+    for (int d = na; d < w.num_players; ++d) {
       commands[d] = DefenderCommand(p, env.settings, w, d);
     }
     const sim::StepEvents ev =
@@ -75,10 +82,10 @@ bool LabelMove(const AttackEnv& env, AttackSkills* skills, sim::WorldState w, in
     if (outcome != AttackOutcome::kRunning) return false;
     const int now = BallHolder(p, w);
     if (pass && now == mate) return true;
-    if (!ended && (MoveEnded(p, env.rules, w, holder, running) || (now >= 0 && now != holder))) {
+    if (!ended && (MoveEnded(context, w, holder, running) || (now >= 0 && now != holder))) {
       ended = true;
       if (pass) {
-        mate_move = StartMove(p, env.rules, w, mate, kIntercept);
+        mate_move = StartMove(context, w, mate, kIntercept);
       } else if (!shot) {
         // A dribble or hold: kept if the ball is still the holder's.
         return now == holder || (now < 0 && (w.ball.pos - w.players[holder].pos).R() <=
@@ -92,7 +99,7 @@ bool LabelMove(const AttackEnv& env, AttackSkills* skills, sim::WorldState w, in
 PpqNets FitNets(const AttackFeatureMap& map, const std::vector<Eigen::MatrixXd>& inputs,
                 const std::vector<Eigen::VectorXd>& labels, const PpqTrainSettings& s) {
   PpqNets out;
-  for (int m = 0; m < kNumBallMoves; ++m) {
+  for (int m = 0; m < map.moves().num_ball_moves(); ++m) {
     const int n_in = map.NumInputs(kPass + m);
     rl::Net net({n_in, s.hidden, 1}, {rl::Activation::kTanh, rl::Activation::kLogistic});
     rl::Rng init(rl::DeriveSeed(s.seed, static_cast<uint64_t>(m), kInitStream));
@@ -109,59 +116,6 @@ PpqNets FitNets(const AttackFeatureMap& map, const std::vector<Eigen::MatrixXd>&
 }
 
 }  // namespace
-
-PpqPolicy::PpqPolicy(const AttackEnv& env, const PpqNets* nets, double go_goal_distance)
-    : map_(env.params, env.settings, env.rules),
-      nets_(nets),
-      go_goal_distance_(go_goal_distance),
-      num_defenders_(env.settings.num_defenders),
-      features_(map_.NumInputs(kPass)) {}
-
-double PpqPolicy::Probability(const Eigen::VectorXd& obs, int move) {
-  map_.Features(obs, move, features_);
-  return nets_->nets[move - kPass].Value(features_, &ws_);
-}
-
-int PpqPolicy::Choose(const AttackDecision& d, rl::Rng*) {
-  const Eigen::VectorXd& v = d.obs->v;
-  const int tail = ObsTail(num_defenders_);
-  const sim::Vec2 self{v[kObsSelf], v[kObsSelf + 1]};
-  if (!d.obs->has_ball) {
-    const double me = v[tail + 3], mate = v[tail + 4];
-    if (me < mate || (me == mate && d.attacker == 0)) return kIntercept;
-    if (self.R() > go_goal_distance_) return kGo0 + DirectionTowardsGoal(self);
-    return kWait;
-  }
-  double p[kNumBallMoves];
-  for (int m = 0; m < kNumBallMoves; ++m) p[m] = Probability(v, kPass + m);
-  auto prob = [&](int move) { return p[move - kPass]; };
-  std::vector<int> order;
-  int best_shot = kShootLeft;
-  for (int m : {kShootMiddle, kShootRight}) {
-    if (prob(m) > prob(best_shot)) best_shot = m;
-  }
-  order.push_back(best_shot);
-  const sim::Vec2 ball{v[kObsBall], v[kObsBall + 1]};
-  const sim::Vec2 mate{v[kObsMate], v[kObsMate + 1]};
-  if (mate.R() < ball.R()) order.push_back(kPass);
-  const int towards = kDribble0 + DirectionTowardsGoal(self);
-  order.push_back(towards);
-  std::vector<int> others;
-  for (int k = 0; k < kNumDirections; ++k) {
-    if (kDribble0 + k != towards) others.push_back(kDribble0 + k);
-  }
-  std::stable_sort(others.begin(), others.end(), [&](int a, int b) { return prob(a) > prob(b); });
-  order.insert(order.end(), others.begin(), others.end());
-  order.push_back(kHold);
-  for (int m : order) {
-    if (prob(m) >= nets_->threshold) return m;
-  }
-  int best = kPass;
-  for (int m = kPass + 1; m < kNumMoves; ++m) {
-    if (prob(m) > prob(best)) best = m;
-  }
-  return best;
-}
 
 PpqTrainResult TrainPpq(const PpqTrainSettings& in,
                         const std::function<void(const std::string&)>& progress) {
@@ -182,38 +136,44 @@ PpqTrainResult TrainPpq(const PpqTrainSettings& in,
       io::OutputClaim::Claim({{"--out", s.out}}, {{"--preset", sim::PresetPath(s.preset)}});
   const AttackEnv env = MakeAttackEnv(s.task, s.preset, s.nets_dir);
   const AttackFeatureMap map(env.params, env.settings, env.rules);
+  const int num_ball_moves = env.moves.num_ball_moves();
   const int threads = s.threads > 0 ? s.threads : omp_get_max_threads();
 
   // 1. Situations: with-ball decision points of exploring episodes on training seeds.
   std::vector<Situation> situations;
   {
-    std::unique_ptr<AttackSkills> skills = env.LoadSkills();
-    ExplorePolicy p0(env, s.explore), p1(env, s.explore);
+    std::unique_ptr<AttackSkills> skills = env.MakeSkills();
+    std::vector<ExplorePolicy> policies(static_cast<size_t>(env.num_attackers()),
+                                        ExplorePolicy(env, s.explore));
+    std::vector<AttackPolicy*> pointers;
+    for (ExplorePolicy& p : policies) pointers.push_back(&p);
     const uint64_t seed = rl::DeriveSeed(s.seed, 0, kSituationStream);
     for (int64_t e = 0; static_cast<int>(situations.size()) < s.situations; ++e) {
       rl::Rng explore(rl::DeriveSeed(s.seed, static_cast<uint64_t>(e), kExploreStream));
       EpisodeHooks hooks;
       hooks.on_decision = [&](const sim::WorldState& w, int attacker, int move) {
-        if (IsBallMove(move) && static_cast<int>(situations.size()) < s.situations) {
+        if (MoveSet::IsBallMove(move) && static_cast<int>(situations.size()) < s.situations) {
           situations.push_back({w, attacker});
         }
       };
-      RunAttackEpisode(env.params, env.settings, env.rules, skills.get(),
-                       TrainingAttackStart(env, seed, e), {&p0, &p1}, false, &explore, &hooks);
+      EpisodeOptions options;
+      options.explore = &explore;
+      options.hooks = &hooks;
+      RunAttackEpisode(env, skills.get(), TrainingAttackStart(env, seed, e), pointers, options);
     }
   }
   if (progress) progress(std::to_string(situations.size()) + " situations collected");
 
   // 2. Labels, in parallel over situations (moves in the observation frame).
   const int n = static_cast<int>(situations.size());
-  std::vector<Eigen::MatrixXd> inputs(kNumBallMoves, Eigen::MatrixXd(map.NumInputs(kPass), n));
-  std::vector<Eigen::VectorXd> labels(kNumBallMoves, Eigen::VectorXd(n));
+  std::vector<Eigen::MatrixXd> inputs(num_ball_moves, Eigen::MatrixXd(map.NumInputs(kPass), n));
+  std::vector<Eigen::VectorXd> labels(num_ball_moves, Eigen::VectorXd(n));
   std::exception_ptr error;
 #pragma omp parallel num_threads(threads)
   {
     std::unique_ptr<AttackSkills> skills;
     try {
-      skills = env.LoadSkills();
+      skills = env.MakeSkills();
     } catch (...) {
 #pragma omp critical(stormer_ppq_error)
       if (!error) error = std::current_exception();
@@ -224,9 +184,9 @@ PpqTrainResult TrainPpq(const PpqTrainSettings& in,
       if (!skills) continue;
       const Situation& sit = situations[i];
       const AttackObservation obs = Observe(env.params, env.settings, sit.world, sit.holder);
-      for (int m = 0; m < kNumBallMoves; ++m) {
+      for (int m = 0; m < num_ball_moves; ++m) {
         const int move = kPass + m;
-        const int field = obs.mirrored ? MirrorMove(move) : move;
+        const int field = obs.mirrored ? env.moves.Mirror(move) : move;
         map.Features(obs.v, move, f);
         inputs[m].col(i) = f;
         labels[m][i] =
@@ -236,8 +196,11 @@ PpqTrainResult TrainPpq(const PpqTrainSettings& in,
     }
   }
   if (error) std::rethrow_exception(error);
-  for (int m = 0; m < kNumBallMoves; ++m) r.positive_rate.push_back(labels[m].mean());
-  if (progress) progress("labelled " + std::to_string(n) + " situations x 13 moves");
+  for (int m = 0; m < num_ball_moves; ++m) r.positive_rate.push_back(labels[m].mean());
+  if (progress) {
+    progress("labelled " + std::to_string(n) + " situations x " + std::to_string(num_ball_moves) +
+             " moves");
+  }
 
   // 3. Fit, 4. sweep the threshold on the progress set.
   r.nets = FitNets(map, inputs, labels, s);
@@ -246,11 +209,9 @@ PpqTrainResult TrainPpq(const PpqTrainSettings& in,
   for (double threshold : kThresholds) {
     PpqNets nets = r.nets;
     nets.threshold = threshold;
-    const PolicyFactory factory = [&env, &nets]() {
-      AttackPolicies p;
-      for (auto& q : p) q = std::make_unique<PpqPolicy>(env, &nets);
-      return p;
-    };
+    const PolicyFactory factory = EachAttacker(env.num_attackers(), [&env, &nets](int) {
+      return std::make_unique<PpqPolicy>(env, &nets);
+    });
     AttackEvalSettings e;
     e.set = 0;
     e.episodes = s.eval_episodes;
@@ -286,34 +247,6 @@ PpqTrainResult TrainPpq(const PpqTrainSettings& in,
   rl::SaveNetFile(s.out, file);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
-}
-
-PpqNets LoadPpqNets(const std::string& path, const AttackEnv& env) {
-  const rl::NetFile f = rl::LoadNetFile(path);
-  auto fail = [&](const std::string& what) { throw rl::FileError(path, what); };
-  if (f.Metadata("kind") != "ppq")
-    fail("not a PPQ net file (kind '" + rl::Clip(f.Metadata("kind")) + "')");
-  const std::string task = AttackTaskName(env.settings);
-  if (f.Metadata("task") != task) fail("nets of task '" + rl::Clip(f.Metadata("task")) + "'");
-  if (f.params_hash != sim::ParamsHash(env.params)) fail("trained under other physics");
-  if (f.Metadata("attack_settings") != DescribeAttackSettings(env.settings)) {
-    fail("trained on another attack task");
-  }
-  const AttackFeatureMap map(env.params, env.settings, env.rules);
-  if (static_cast<int>(f.nets.size()) != kNumBallMoves) fail("expected 13 nets");
-  for (const rl::Net& net : f.nets) {
-    if (net.num_inputs() != map.NumInputs(kPass) || net.num_outputs() != 1) {
-      fail("a net does not fit the task's features");
-    }
-  }
-  PpqNets out;
-  out.nets = f.nets;
-  try {
-    out.threshold = rl::ParseSettingNumber<double>(f.Metadata("threshold"), 0.0, 1.0);
-  } catch (const std::exception& e) {
-    fail(std::string("threshold: ") + e.what());
-  }
-  return out;
 }
 
 }  // namespace stormer::tactics
