@@ -66,6 +66,11 @@ struct Setting {
   std::function<void(S*, const std::string&)> set;      // sets from text; throws SettingError
   std::function<std::string(const S&)> show = nullptr;  // printed form (default: get)
   bool is_switch = false;  // a flag without a value (true when given), e.g. --resume
+  // Whether the setting applies to a run with these settings (default: always). One that does
+  // not (a knob of another learner) is not printed, stored, checked on resume or put in the
+  // resume command.
+  std::function<bool(const S&)> applies = nullptr;
+  bool AppliesTo(const S& s) const { return !applies || applies(s); }
 };
 
 template <typename S>
@@ -178,7 +183,7 @@ std::string DescribeSettings(const SettingsTable<S>& table, const S& s) {
   for (const Setting<S>& e : table) width = std::max(width, e.key.size());
   std::string out;
   for (const Setting<S>& e : table) {
-    if (!(e.roles & kSettingShown)) continue;
+    if (!(e.roles & kSettingShown) || !e.AppliesTo(s)) continue;
     out +=
         e.key + std::string(width + 2 - e.key.size(), ' ') + (e.show ? e.show(s) : e.get(s)) + "\n";
   }
@@ -190,7 +195,7 @@ template <typename S>
 Metadata SettingsMetadata(const SettingsTable<S>& table, const S& s, unsigned role) {
   Metadata m;
   for (const Setting<S>& e : table) {
-    if (e.roles & role) m.emplace_back(e.key, e.get(s));
+    if ((e.roles & role) && e.AppliesTo(s)) m.emplace_back(e.key, e.get(s));
   }
   return m;
 }
@@ -201,7 +206,7 @@ template <typename S>
 void CheckSettingsMatch(const SettingsTable<S>& table, const S& s, const Metadata& metadata,
                         const std::string& file) {
   for (const Setting<S>& e : table) {
-    if (!(e.roles & kSettingResume)) continue;
+    if (!(e.roles & kSettingResume) || !e.AppliesTo(s)) continue;
     const std::string stored = MetadataValue(metadata, e.key, "<none>");
     const std::string value = e.get(s);
     if (stored != value) {
@@ -233,7 +238,7 @@ std::string SettingsCommandLine(const std::string& program, const SettingsTable<
                                 const std::vector<std::string>& skip = {}) {
   std::string out = program;
   for (const Setting<S>& e : table) {
-    if (!(e.roles & kSettingCommand) || e.flag.empty()) continue;
+    if (!(e.roles & kSettingCommand) || e.flag.empty() || !e.AppliesTo(s)) continue;
     if (std::find(skip.begin(), skip.end(), e.key) != skip.end()) continue;
     const std::string flag = e.flag.substr(0, e.flag.find(','));  // the first of its names
     const std::string value = e.get(s);

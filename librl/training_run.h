@@ -12,6 +12,11 @@
 // restores the trainer and the curve, and continues: training randomness depends only on
 // (seed, cycle, trial) and evaluation only on its fixed seeds, so a resumed run ends with exactly
 // the weights of an uninterrupted one.
+//
+// A trainer whose cycles are long may stop inside one: its RunTrainerCycle polls the stop flag and
+// returns a report with `partial` set; the run then writes a checkpoint of the unfinished cycle
+// (no curve point; the cycle's time so far kept in the checkpoint) and stops. Resumed, the
+// trainer continues that cycle from its own checkpoint state and the cycle's time adds up.
 #pragma once
 
 #include <atomic>
@@ -40,11 +45,13 @@ namespace stormer::rl {
 struct TrainerCycleReport {
   int64_t updates = 0;         // States backed up / patterns fitted in this cycle.
   double train_success = 0.0;  // Fraction of the cycle's training trials ending in S+ (RTDP).
+  bool partial = false;        // Stopped inside the cycle (by the stop flag), which is unfinished.
 };
 
-// The trainer adapters: run one cycle, count completed cycles.
+// The trainer adapters: run one cycle (a trainer may poll `stop` inside it; RTDP and fitted
+// value iteration run whole cycles), count completed cycles.
 template <Mdp M>
-TrainerCycleReport RunTrainerCycle(Rtdp<M>* rtdp) {
+TrainerCycleReport RunTrainerCycle(Rtdp<M>* rtdp, const std::atomic<bool>* /*stop*/) {
   const RtdpCycleStats stats = rtdp->RunCycle();
   return {stats.updates,
           stats.trials > 0 ? static_cast<double>(stats.successes) / stats.trials : 0.0};
@@ -54,7 +61,8 @@ int64_t TrainerCycles(const Rtdp<M>& rtdp) {
   return rtdp.cycle();
 }
 template <Mdp M>
-TrainerCycleReport RunTrainerCycle(FittedValueIteration<M>* fvi) {
+TrainerCycleReport RunTrainerCycle(FittedValueIteration<M>* fvi,
+                                   const std::atomic<bool>* /*stop*/) {
   const FviLoopStats stats = fvi->RunLoop();
   return {stats.patterns, 0.0};
 }
@@ -159,6 +167,7 @@ TrainingRunResult RunTraining(
   int best_cycle = 0;
   double best_rate = -1.0;
   std::vector<Net> best_nets;
+  Metadata resume_checkpoint_metadata;
   io::OutputClaim own_claim;
   if (spec.claim == nullptr) own_claim = ClaimTrainingFiles(spec);
   if (!spec.resume) RefuseExistingCheckpoint(spec.checkpoint);
@@ -189,6 +198,7 @@ TrainingRunResult RunTraining(
       }
     }
     trainer->RestoreCheckpoint(ckpt);
+    resume_checkpoint_metadata = ckpt.metadata;
     if (spec.keep_best && !MetadataValue(ckpt.metadata, "best_nets").empty()) {
       try {
         best_cycle = ParseSettingNumber<int>(MetadataValue(ckpt.metadata, "best_cycle"), 1,
@@ -211,10 +221,45 @@ TrainingRunResult RunTraining(
 
   double seconds_before = curve.empty() ? 0.0 : curve.back().seconds;
   double pending_setup = curve.empty() ? spec.setup_seconds : 0.0;
+  // The time already spent in an unfinished cycle (a checkpoint written inside it).
+  double partial_before = 0.0;
+  if (result.resumed) {
+    const std::string partial = MetadataValue(resume_checkpoint_metadata, "partial_seconds");
+    if (!partial.empty()) {
+      try {
+        partial_before = ParseSettingNumber<double>(partial, 0.0, 1e12);
+      } catch (const SettingError& e) {
+        throw TrainingRunError(spec.checkpoint + ": bad partial_seconds: " + e.what());
+      }
+    }
+    seconds_before += partial_before;
+  }
   const Clock::time_point run_start = Clock::now();
   while (TrainerCycles(*trainer) < spec.cycles) {
     const Clock::time_point cycle_start = Clock::now();
-    const TrainerCycleReport report = RunTrainerCycle(trainer);
+    const TrainerCycleReport report = RunTrainerCycle(trainer, callbacks.stop);
+    if (report.partial) {
+      // Stopped inside the cycle: the same checkpoint as after the last cycle, plus the
+      // unfinished cycle's trainer state and its time so far.
+      Metadata metadata = {{spec.kind, spec.kind_version}};
+      for (const auto& kv : spec.resume_metadata) metadata.push_back(kv);
+      metadata.emplace_back("curve", CurveCsv(curve, spec.extra_columns, /*exact=*/true));
+      if (spec.keep_best && !best_nets.empty()) {
+        NetFile best;
+        best.nets = best_nets;
+        metadata.emplace_back("best_nets", EncodeNetFile(best));
+        metadata.emplace_back("best_cycle", std::to_string(best_cycle));
+        metadata.emplace_back("best_rate", ExactText(best_rate));
+      }
+      const double spent = partial_before + pending_setup +
+                           std::chrono::duration<double>(Clock::now() - cycle_start).count();
+      metadata.emplace_back("partial_seconds", ExactText(spent));
+      trainer->SaveCheckpointFile(spec.checkpoint, spec.params_hash, std::move(metadata));
+      result.stopped = true;
+      break;
+    }
+    pending_setup += partial_before;
+    partial_before = 0.0;
     for (const Net& net : trainer->nets()) {
       if (!net.params().allFinite()) {
         throw TrainingRunError(spec.checkpoint + ": not written: training diverged in cycle " +

@@ -13,13 +13,12 @@
 #include "libsim/rcg_writer.h"
 #include "skills/common/skill_nets.h"
 #include "tactics/attack_env.h"
+#include "tactics/attack_learner.h"
 #include "tactics/attack_policy.h"
 #include "tactics/ppq_policy.h"
 
 namespace stormer::tactics {
 namespace {
-
-const char* const kLearners[] = {"iql", "optimistic", "nfq"};
 
 // A policy's nets, loaded once; the factory builds per-thread policies reading them.
 struct Candidate {
@@ -60,7 +59,7 @@ io::OutputClaim ClaimLogs(const AttackBenchSettings& s) {
   if (ec) throw io::FileError(s.rcg_dir, "cannot make the --rcg-dir folder: " + ec.message());
   io::RunFolder logs{"--rcg-dir", s.rcg_dir, {}};
   std::vector<std::string> policies = {"greedy", "ppq", "learned"};
-  policies.insert(policies.end(), std::begin(kLearners), std::end(kLearners));
+  for (const AttackLearnerDef& d : AttackLearners()) policies.push_back(d.name);
   for (const std::string& task : s.tasks) {
     for (const std::string& policy : policies) {
       for (int i = 0; i < s.rcg_episodes && i < s.episodes; ++i) {
@@ -142,24 +141,27 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
     }
     // The learners.
     std::vector<Candidate> learners;
-    for (const char* learner : kLearners) {
-      const std::string path = ShippedAttackNetPath(tactic_dir, task, learner, s.preset);
+    for (const AttackLearnerDef& learner : AttackLearners()) {
+      const std::string path = ShippedAttackNetPath(tactic_dir, task, learner.name, s.preset);
       if (!std::filesystem::exists(path) && s.allow_missing) {
-        notes->push_back("skipped " + std::string(learner) + " for " + task + ": no " + path);
+        notes->push_back("skipped " + learner.name + " for " + task + ": no " + path);
         continue;
       }
       Candidate c;
-      c.policy = learner;
+      c.policy = learner.name;
       c.source = path;
       c.map = map;
-      c.q = std::make_shared<AttackNets>(LoadAttackNets(path, env, map.get(), learner));
+      c.q = std::make_shared<AttackNets>(LoadAttackNets(path, env, map.get(), learner.name));
       try {
         c.progress_rate =
             rl::ParseSettingNumber<double>(c.q->file.Metadata("progress_rate", "-1"), -1.0, 1.0);
-        c.tolerance =
-            std::string(learner) == "optimistic"
-                ? rl::ParseSettingNumber<double>(c.q->file.Metadata("tolerance", "0"), 0.0, 1.0)
-                : 0.0;
+        // The learner's policy with the knobs it was trained with (its tie-break).
+        LearnerKnobs knobs;
+        for (const rl::Setting<LearnerKnobs>& k : learner.knobs) {
+          const std::string v = c.q->file.Metadata(k.key);
+          if (!v.empty()) k.set(&knobs, v);
+        }
+        c.tolerance = learner.tolerance(knobs);
       } catch (const rl::SettingError& err) {
         throw rl::FileError(path, std::string("metadata: ") + err.what());
       }

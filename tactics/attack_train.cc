@@ -1,19 +1,21 @@
-// Training the attack's independent learners (attack_train.h).
+// Training the attack's independent learners on librl's training run (attack_train.h).
 #include "tactics/attack_train.h"
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 #include <limits>
 #include <memory>
 #include <stdexcept>
 
-#include "libio/output_claim.h"
+#include "libio/files.h"
 #include "librl/binary_io.h"
 #include "librl/checkpoint.h"
 #include "librl/rng.h"
 #include "librl/text.h"
+#include "librl/training_run.h"
 #include "skills/common/skill_nets.h"
 #include "skills/common/skill_train.h"
 #include "tactics/attack_observation.h"
@@ -45,47 +47,44 @@ double Epsilon(const S& s, int64_t episode) {
   return s.epsilon_start + (s.epsilon_end - s.epsilon_start) * std::min(1.0, f);
 }
 
-// Writes both agents' nets with the run's metadata.
-rl::NetFile MakeNetFile(const S& s, const AttackEnv& env, const AttackFeatureMap& map,
-                        const std::vector<rl::QNets>& nets, const AttackTrainResult& r,
-                        const std::string& status) {
-  rl::NetFile f;
-  for (const rl::QNets& q : nets) {
-    for (const rl::Net& n : q.nets()) f.nets.push_back(n);
+// The knob `key` of the run's learner, or null if that learner has none.
+const rl::Setting<LearnerKnobs>* KnobOf(const std::string& learner, const std::string& key) {
+  for (const AttackLearnerDef& d : AttackLearners()) {
+    if (d.name != learner) continue;
+    for (const rl::Setting<LearnerKnobs>& k : d.knobs) {
+      if (k.key == key) return &k;
+    }
   }
-  f.feature_names = map.FeatureNames(-1);
-  f.params_hash = sim::ParamsHash(env.params);
-  f.metadata = rl::SettingsMetadata(AttackTrainTable(), s, rl::kSettingNetFile);
-  f.metadata.emplace_back("kind", "tactic");
-  f.metadata.emplace_back("moves", std::to_string(map.NumActions()));
-  f.metadata.emplace_back("agents", std::to_string(env.num_attackers()));
-  f.metadata.emplace_back("attack_settings", DescribeAttackSettings(env.settings));
-  f.metadata.emplace_back("episodes_done", std::to_string(r.episodes_done));
-  f.metadata.emplace_back("status", status);
-  if (!r.curve.empty()) {
-    const bool best = s.keep_best && r.best_rate >= 0.0;
-    f.metadata.emplace_back("progress_rate",
-                            rl::ExactText(best ? r.best_rate : r.curve.back().progress.rate));
-    f.metadata.emplace_back("nets_from_episodes",
-                            std::to_string(best ? r.best_episodes : r.episodes_done));
-  }
-  return f;
+  return nullptr;
 }
 
-void WriteCurves(const S& s, const AttackEnv& env, const AttackTrainResult& r) {
-  rl::WriteFileAtomic(s.curve_csv, rl::CurveCsv(r.curve, kExtraColumns));
-  rl::CurvePlot plot;
-  plot.title = s.task + " attack, " + s.learner + " (seed " + std::to_string(s.seed) +
-               "): scoring rate on the progress set";
-  plot.x_label = "training episodes";
-  plot.references = {{std::max(1e-3, r.greedy_progress_rate), "greedy (ours)"}};
-  if (env.task.paper_learned_rate >= 0.0) {
-    plot.references.insert(plot.references.begin(), {env.task.paper_learned_rate, "paper RL"});
+// Every learner's knobs as settings of the run (a key shared by learners once): each applies to
+// runs of the learners that have it, and is validated by the run's learner's own setting.
+void AddLearnerKnobs(rl::SettingsTable<S>* t) {
+  std::vector<std::string> keys;
+  for (const AttackLearnerDef& d : AttackLearners()) {
+    for (const rl::Setting<LearnerKnobs>& k : d.knobs) {
+      if (std::find(keys.begin(), keys.end(), k.key) != keys.end()) continue;
+      keys.push_back(k.key);
+      rl::Setting<S> e;
+      e.key = k.key;
+      e.flag = k.flag;
+      e.help = k.help + " (default " + k.get(LearnerKnobs{}) + ")";
+      e.roles = k.roles;
+      const std::string key = k.key;
+      const rl::Setting<LearnerKnobs> first = k;
+      e.get = [key](const S& s) {
+        const rl::Setting<LearnerKnobs>* own = KnobOf(s.learner, key);
+        return own ? own->get(s.knobs) : std::string();
+      };
+      e.set = [key, first](S* s, const std::string& text) {
+        const rl::Setting<LearnerKnobs>* own = KnobOf(s->learner, key);
+        (own ? *own : first).set(&s->knobs, text);
+      };
+      e.applies = [key](const S& s) { return KnobOf(s.learner, key) != nullptr; };
+      t->push_back(std::move(e));
+    }
   }
-  if (env.task.paper_greedy_rate >= 0.0) {
-    plot.references.push_back({env.task.paper_greedy_rate, "paper greedy"});
-  }
-  rl::WriteFileAtomic(s.curve_svg, rl::CurveSvg(r.curve, plot));
 }
 
 }  // namespace
@@ -98,8 +97,12 @@ rl::SettingsTable<S> AttackTrainTable() {
     t.push_back(rl::TextSetting<S>("task", "--task", "attack task: " + AttackTaskNames(), kAll,
                                    &S::task, names));
   }
-  t.push_back(rl::TextSetting<S>("learner", "--learner", "iql, optimistic or nfq", kAll,
-                                 &S::learner, {"iql", "optimistic", "nfq"}));
+  {
+    std::vector<std::string> names;
+    for (const AttackLearnerDef& d : AttackLearners()) names.push_back(d.name);
+    t.push_back(rl::TextSetting<S>("learner", "--learner", "learner: " + AttackLearnerNames(), kAll,
+                                   &S::learner, names));
+  }
   t.push_back(rl::TextSetting<S>("preset", "--preset", "parameter preset (physics, skills' nets)",
                                  kAll, &S::preset, {}, true));
   t.push_back(rl::TextSetting<S>("nets_dir", "--nets-dir", "the skills' nets (default data/nets)",
@@ -126,13 +129,6 @@ rl::SettingsTable<S> AttackTrainTable() {
   t.push_back(rl::NumberSetting<S, double>("epsilon_end", "--epsilon-end",
                                            "exploration at the last episode", kAll, &S::epsilon_end,
                                            0.0, 1.0));
-  t.push_back(rl::NumberSetting<S, double>(
-      "lr", "--lr", "online step (optimistic: when the target lowers Q)", kAll, &S::lr, 0.0, 10.0));
-  t.push_back(rl::NumberSetting<S, double>(
-      "lr_up", "--lr-up", "optimistic: step when the target raises Q", kAll, &S::lr_up, 0.0, 10.0));
-  t.push_back(rl::NumberSetting<S, double>("tolerance", "--tolerance",
-                                           "optimistic: keep the previous move within this of min",
-                                           kAll, &S::tolerance, 0.0, 1.0));
   {
     rl::Setting<S> e = rl::TextSetting<S>("hidden", "--hidden", "hidden layer sizes, e.g. 16", kAll,
                                           &S::hidden, {}, true);
@@ -146,18 +142,7 @@ rl::SettingsTable<S> AttackTrainTable() {
   t.push_back(rl::NumberSetting<S, double>("init_range", "--init-range",
                                            "initial weights uniform in [-this, this]", kAll,
                                            &S::init_range, 1e-6, 10.0));
-  t.push_back(rl::NumberSetting<S, int>("nfq_every", "--nfq-every", "nfq: episodes between fits",
-                                        kAll, &S::nfq_every, 1, 10000000));
-  t.push_back(rl::NumberSetting<S, int>("nfq_iterations", "--nfq-iterations",
-                                        "nfq: iterations per fit", kAll, &S::nfq_iterations, 1,
-                                        1000));
-  t.push_back(rl::NumberSetting<S, int>("nfq_epochs", "--nfq-epochs",
-                                        "nfq: Rprop epochs per iteration", kAll, &S::nfq_epochs, 1,
-                                        100000));
-  t.push_back(rl::SwitchSetting<S>("nfq_reinit", "--nfq-reinit",
-                                   "nfq: fresh nets per iteration (1) or warm start (0)", kAll,
-                                   &S::nfq_reinit));
-  t.back().is_switch = false;  // takes a value: 0 or 1
+  AddLearnerKnobs(&t);
   t.push_back(rl::NumberSetting<S, int>("eval_every", "--eval-every",
                                         "episodes between learning-curve points", kAll,
                                         &S::eval_every, 1, 100000000));
@@ -188,6 +173,20 @@ AttackTrainSettings ResolveAttackTrainSettings(const AttackTrainSettings& in) {
   } catch (const std::invalid_argument&) {
     throw rl::SettingError("task: one of " + AttackTaskNames());
   }
+  const AttackLearnerDef* def = nullptr;
+  try {
+    def = &FindAttackLearner(s.learner);
+  } catch (const std::invalid_argument&) {
+    throw rl::SettingError("learner: one of " + AttackLearnerNames());
+  }
+  // Every knob given must be one of this learner's, with a value it takes.
+  for (const auto& [key, value] : s.knobs.values) {
+    const rl::Setting<LearnerKnobs>* own = KnobOf(s.learner, key);
+    if (own == nullptr) {
+      throw rl::SettingError(key + " is not a setting of learner " + def->name);
+    }
+    own->set(&s.knobs, value);
+  }
   if (s.out.empty()) {
     s.out = "tactic-" + s.task + "-" + s.learner + "-" + skills::PresetLabel(s.preset) + "-seed" +
             std::to_string(s.seed) + ".net";
@@ -198,268 +197,307 @@ AttackTrainSettings ResolveAttackTrainSettings(const AttackTrainSettings& in) {
   return s;
 }
 
-AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
-                              const AttackTrainCallbacks& callbacks) {
-  const auto t_start = std::chrono::steady_clock::now();
-  const S s = ResolveAttackTrainSettings(settings);
-  // The run's files are claimed (writable, four different files, not the preset, locked
-  // against a second run), and a fresh run that would overwrite an earlier run's checkpoint is
-  // refused, before any work.
-  const io::OutputClaim claim = io::OutputClaim::Claim({{"--out", s.out},
-                                                        {"--checkpoint", s.checkpoint},
-                                                        {"--curve-csv", s.curve_csv},
-                                                        {"--curve-svg", s.curve_svg}},
-                                                       {{"--preset", sim::PresetPath(s.preset)}});
-  if (!s.resume) rl::RefuseExistingCheckpoint(s.checkpoint);
-  const rl::SettingsTable<S> table = AttackTrainTable();
-  const AttackEnv env = MakeAttackEnv(s.task, s.preset, s.nets_dir);
-  const AttackFeatureMap map(env.params, env.settings, env.rules);
-  const std::vector<int> hidden = skills::ParseHidden(s.hidden);
-  const bool nfq = s.learner == "nfq";
-  const bool optimistic = s.learner == "optimistic";
-  const double tolerance = optimistic ? s.tolerance : 0.0;
-  const uint64_t params_hash = sim::ParamsHash(env.params);
-  const rl::Metadata resume_keys = rl::SettingsMetadata(table, s, rl::kSettingResume);
-  std::string key_text;
-  for (const auto& [k, v] : resume_keys) key_text += k + "=" + v + ";";
-  const uint64_t settings_hash = rl::Fnv1a64(key_text);
+namespace {
 
-  AttackTrainResult r;
-  r.settings = s;
-  const int na = env.num_attackers();
-  const int nm = map.NumActions();
-  std::vector<rl::QNets> nets(static_cast<size_t>(na));
-  std::vector<rl::Net> best_nets;  // keep_best: both agents' nets of the best curve point
-  rl::NfqSettings nfq_settings;
-  nfq_settings.epochs = s.nfq_epochs;
-  nfq_settings.hidden = hidden;
-  nfq_settings.init_range = s.init_range;
-  nfq_settings.reinit = s.nfq_reinit;
-  std::vector<std::unique_ptr<rl::NfqLearner>> learners;
-  for (int i = 0; i < na; ++i) {
-    rl::Rng init(rl::DeriveSeed(s.seed, static_cast<uint64_t>(i), kInitStream));
-    nets[i] = rl::QNets::Make(&map, hidden, s.init_range, &init);
-    if (nfq) {
-      learners.push_back(std::make_unique<rl::NfqLearner>(
-          &map, nfq_settings, rl::DeriveSeed(s.seed, static_cast<uint64_t>(i), kInitStream + 1)));
+// The attack trainer as librl's training run drives it: one learning cycle per curve point
+// (eval_every episodes, the last one shorter), played in rounds of `batch` episodes.
+class AttackTrainer {
+ public:
+  AttackTrainer(const S& s, const AttackEnv& env, const AttackFeatureMap& map,
+                const AttackLearnerDef& def, uint64_t settings_hash, int threads)
+      : s_(s), env_(env), map_(map), settings_hash_(settings_hash), threads_(threads) {
+    const int na = env.num_attackers();
+    const std::vector<int> hidden = skills::ParseHidden(s.hidden);
+    for (int i = 0; i < na; ++i) {
+      rl::Rng init(rl::DeriveSeed(s.seed, static_cast<uint64_t>(i), kInitStream));
+      nets_.push_back(rl::QNets::Make(&map, hidden, s.init_range, &init));
+      LearnerContext c;
+      c.map = &map;
+      c.hidden = hidden;
+      c.init_range = s.init_range;
+      c.seed = s.seed;
+      c.agent = i;
+      c.threads = threads;
+      learners_.push_back(def.make(s.knobs, c));
     }
+    tolerance_ = def.tolerance(s.knobs);
+    skills_.resize(static_cast<size_t>(threads));
+    for (auto& sk : skills_) sk = env.MakeSkills();
   }
-  double seconds_before = 0.0;
-  int64_t point_goals = 0, point_episodes = 0;  // training goals since the last curve point
-  if (s.resume) {
-    const rl::TrainerCheckpoint ck = rl::LoadCheckpoint(s.checkpoint);
-    if (ck.trainer != kCheckpointKind) {
-      throw rl::FileError(s.checkpoint,
-                          "not a tactics checkpoint (written by '" + rl::Clip(ck.trainer) + "')");
+
+  int64_t cycles() const { return cycles_; }
+  int64_t episodes_done() const { return episodes_done_; }
+  int64_t transitions() const { return transitions_; }
+  double tolerance() const { return tolerance_; }
+  const std::vector<rl::QNets>& agents() const { return nets_; }
+
+  // Every agent's nets, agent 0's first.
+  std::vector<rl::Net> nets() const {
+    std::vector<rl::Net> out;
+    for (const rl::QNets& q : nets_) {
+      for (const rl::Net& n : q.nets()) out.push_back(n);
     }
-    rl::CheckSettingsMatch(table, s, ck.metadata, s.checkpoint);
-    if (ck.params_hash != params_hash || ck.settings_hash != settings_hash) {
-      throw rl::FileError(s.checkpoint, "written under other physics or settings");
-    }
-    const size_t per_run = static_cast<size_t>(nm * na);
-    if (ck.nets.size() != per_run && ck.nets.size() != 2 * per_run) {
-      throw rl::FileError(s.checkpoint, "holds the wrong number of nets");
-    }
-    // The current nets, then (keep_best, after the first curve point) the best point's.
-    if (ck.nets.size() == 2 * per_run) {
-      best_nets.assign(ck.nets.begin() + static_cast<std::ptrdiff_t>(per_run), ck.nets.end());
-      for (int i = 0; i < na; ++i) {
+    return out;
+  }
+
+  rl::TrainerCycleReport RunCycle(const std::atomic<bool>* stop) {
+    const int na = env_.num_attackers();
+    const int64_t cycle_end = std::min((cycles_ + 1) * s_.eval_every, s_.episodes);
+    std::vector<AttackEpisodeResult> round;
+    while (episodes_done_ < cycle_end) {
+      const int64_t end = std::min(episodes_done_ + s_.batch, cycle_end);
+      const int n = static_cast<int>(end - episodes_done_);
+      round.assign(static_cast<size_t>(n), AttackEpisodeResult{});
+      std::exception_ptr error;
+      const int64_t first = episodes_done_;
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
+      for (int k = 0; k < n; ++k) {
         try {
-          rl::QNets check(&map, std::vector<rl::Net>(best_nets.begin() + i * nm,
-                                                     best_nets.begin() + (i + 1) * nm));
-        } catch (const std::invalid_argument& e) {
-          throw rl::FileError(s.checkpoint, e.what());
+          const int64_t e = first + k;
+          const double eps = Epsilon(s_, e);
+          std::vector<QPolicy> policies;
+          std::vector<AttackPolicy*> pointers;
+          policies.reserve(static_cast<size_t>(na));
+          for (int i = 0; i < na; ++i) policies.emplace_back(&nets_[i], eps, tolerance_);
+          for (QPolicy& p : policies) pointers.push_back(&p);
+          rl::Rng explore(rl::DeriveSeed(s_.seed, static_cast<uint64_t>(e), kExploreStream));
+          EpisodeOptions options;
+          options.record = true;
+          options.explore = &explore;
+          round[k] = RunAttackEpisode(env_, skills_[omp_get_thread_num()].get(),
+                                      TrainingAttackStart(env_, s_.seed, e), pointers, options);
+        } catch (...) {
+#pragma omp critical(stormer_attack_train_error)
+          if (!error) error = std::current_exception();
         }
       }
+      if (error) std::rethrow_exception(error);
+      // Learn from the round, in episode order.
+      for (const AttackEpisodeResult& ep : round) {
+        point_goals_ += ep.outcome == AttackOutcome::kGoal ? 1 : 0;
+        ++point_episodes_;
+        for (int i = 0; i < na; ++i) {
+          transitions_ += static_cast<int64_t>(ep.transitions[i].size());
+          learners_[i]->Learn(ep.transitions[i], &nets_[i]);
+        }
+      }
+      episodes_done_ = end;
+      for (int i = 0; i < na; ++i) learners_[i]->EndRound(episodes_done_, s_.episodes, &nets_[i]);
+      if (episodes_done_ < cycle_end && stop != nullptr && stop->load()) {
+        rl::TrainerCycleReport partial;
+        partial.partial = true;
+        return partial;
+      }
+    }
+    ++cycles_;
+    rl::TrainerCycleReport report;
+    report.updates = episodes_done_ - (cycles_ - 1) * s_.eval_every;
+    report.train_success =
+        point_episodes_ > 0 ? static_cast<double>(point_goals_) / point_episodes_ : 0.0;
+    point_goals_ = point_episodes_ = 0;
+    return report;
+  }
+
+  void SaveCheckpointFile(const std::string& path, uint64_t params_hash,
+                          rl::Metadata metadata) const {
+    rl::TrainerCheckpoint ck;
+    ck.trainer = kCheckpointKind;
+    ck.settings_hash = settings_hash_;
+    ck.params_hash = params_hash;
+    ck.nets = nets();
+    rl::ByteWriter out;
+    out.I64(cycles_);
+    out.I64(episodes_done_);
+    out.I64(transitions_);
+    out.I64(point_goals_);
+    out.I64(point_episodes_);
+    for (const auto& l : learners_) l->Save(&out);
+    ck.state = out.Take();
+    ck.metadata = std::move(metadata);
+    rl::SaveCheckpoint(path, ck);
+  }
+
+  void RestoreCheckpoint(const rl::TrainerCheckpoint& ck) {
+    const std::string& file = ck.source;
+    if (ck.trainer != kCheckpointKind) {
+      throw rl::FileError(file,
+                          "not a tactics checkpoint (written by '" + io::Clip(ck.trainer) + "')");
+    }
+    if (ck.settings_hash != settings_hash_) {
+      throw rl::FileError(file, "written under other settings");
+    }
+    const int na = env_.num_attackers();
+    const int nm = map_.NumActions();
+    if (ck.nets.size() != static_cast<size_t>(nm * na)) {
+      throw rl::FileError(file, "holds the wrong number of nets");
     }
     for (int i = 0; i < na; ++i) {
       std::vector<rl::Net> agent(ck.nets.begin() + i * nm, ck.nets.begin() + (i + 1) * nm);
       try {
-        nets[i] = rl::QNets(&map, std::move(agent));
+        nets_[i] = rl::QNets(&map_, std::move(agent));
       } catch (const std::invalid_argument& e) {
-        throw rl::FileError(s.checkpoint, e.what());
+        throw rl::FileError(file, e.what());
       }
     }
-    rl::ByteReader in(ck.state, s.checkpoint);
-    r.episodes_done = in.I64();
-    seconds_before = in.FiniteF64("the elapsed time");
-    r.greedy_progress_rate = in.FiniteF64("greedy's progress-set rate");
-    r.transitions = in.I64();
-    r.best_episodes = in.I64();
-    r.best_rate = in.FiniteF64("the best progress-set rate");
-    point_goals = in.I64();
-    point_episodes = in.I64();
-    if (seconds_before < 0.0) in.Fail("negative elapsed time");
-    if (!(r.greedy_progress_rate >= 0.0 && r.greedy_progress_rate <= 1.0)) {
-      in.Fail("greedy's progress-set rate outside [0, 1]");
-    }
-    if (!(r.best_rate >= -1.0 && r.best_rate <= 1.0)) in.Fail("best rate outside [-1, 1]");
-    if (r.transitions < 0 || r.best_episodes < 0 || r.best_episodes > s.episodes ||
-        point_goals < 0 || point_episodes < point_goals) {
+    rl::ByteReader in(ck.state, file);
+    cycles_ = in.I64();
+    episodes_done_ = in.I64();
+    transitions_ = in.I64();
+    point_goals_ = in.I64();
+    point_episodes_ = in.I64();
+    const int64_t cycles_total = (s_.episodes + s_.eval_every - 1) / s_.eval_every;
+    if (episodes_done_ < 0 || episodes_done_ > s_.episodes || cycles_ < 0 ||
+        cycles_ > cycles_total || episodes_done_ < std::min(cycles_ * s_.eval_every, s_.episodes) ||
+        episodes_done_ > std::min((cycles_ + 1) * s_.eval_every, s_.episodes) || transitions_ < 0 ||
+        point_goals_ < 0 || point_episodes_ < point_goals_ || point_episodes_ > s_.eval_every) {
       in.Fail("a count out of range");
     }
-    for (auto& l : learners) l->Load(&in);
+    for (auto& l : learners_) l->Load(&in);
     in.ExpectEnd();
-    r.curve = rl::ParseCurveCsv(rl::MetadataValue(ck.metadata, "curve"), kExtraColumns,
-                                s.checkpoint + " (curve)");
-    if (r.episodes_done < 0 || r.episodes_done > s.episodes) {
-      throw rl::FileError(s.checkpoint, "episode count out of range");
-    }
-    r.resumed = true;
-  } else {
-    // Greedy's progress-set rate: the curve's reference line.
-    const PolicyFactory greedy =
-        EachAttacker(na, [&env](int) { return std::make_unique<GreedyPolicy>(env); });
+  }
+
+ private:
+  S s_;
+  const AttackEnv& env_;
+  const AttackFeatureMap& map_;
+  uint64_t settings_hash_;
+  int threads_;
+  std::vector<rl::QNets> nets_;
+  std::vector<std::unique_ptr<AttackLearner>> learners_;
+  double tolerance_ = 0.0;
+  std::vector<std::unique_ptr<AttackSkills>> skills_;
+  int64_t cycles_ = 0;
+  int64_t episodes_done_ = 0;
+  int64_t transitions_ = 0;
+  int64_t point_goals_ = 0, point_episodes_ = 0;  // training goals in the unfinished cycle
+};
+
+rl::TrainerCycleReport RunTrainerCycle(AttackTrainer* t, const std::atomic<bool>* stop) {
+  return t->RunCycle(stop);
+}
+int64_t TrainerCycles(const AttackTrainer& t) { return t.cycles(); }
+
+// Greedy's scoring rate on the progress set: the curve's reference line.
+double GreedyProgressRate(const AttackEnv& env, const S& s) {
+  AttackEvalSettings e;
+  e.set = 0;
+  e.episodes = s.eval_episodes;
+  e.threads = s.threads;
+  return EvaluateAttack(env,
+                        EachAttacker(env.num_attackers(),
+                                     [&env](int) { return std::make_unique<GreedyPolicy>(env); }),
+                        e)
+      .summary.rate;
+}
+
+}  // namespace
+
+AttackTrainResult TrainAttack(const AttackTrainSettings& settings,
+                              const AttackTrainCallbacks& callbacks) {
+  const auto t_start = std::chrono::steady_clock::now();
+  const S s = ResolveAttackTrainSettings(settings);
+  const rl::SettingsTable<S> table = AttackTrainTable();
+  rl::TrainingRunSpec spec;
+  spec.cycles = static_cast<int>((s.episodes + s.eval_every - 1) / s.eval_every);
+  spec.out = s.out;
+  spec.checkpoint = s.checkpoint;
+  spec.curve_csv = s.curve_csv;
+  spec.curve_svg = s.curve_svg;
+  spec.resume = s.resume;
+  spec.kind = "attack_training";
+  spec.kind_version = "2";
+  spec.params_label = s.preset;
+  spec.inputs = {{"--preset", sim::PresetPath(s.preset)}};
+  // The run's files are claimed (writable, four different files, not the preset, locked against
+  // a second run), and a fresh run that would overwrite an earlier run's checkpoint is refused,
+  // before any work.
+  const io::OutputClaim claim = rl::ClaimTrainingFiles(spec);
+  spec.claim = &claim;
+  if (!s.resume) rl::RefuseExistingCheckpoint(s.checkpoint);
+  const AttackEnv env = MakeAttackEnv(s.task, s.preset, s.nets_dir);
+  const AttackFeatureMap map(env.params, env.settings, env.rules);
+  const AttackLearnerDef& def = FindAttackLearner(s.learner);
+  spec.params_hash = sim::ParamsHash(env.params);
+  spec.resume_metadata = rl::SettingsMetadata(table, s, rl::kSettingResume);
+  std::string key_text;
+  for (const auto& [k, v] : spec.resume_metadata) key_text += k + "=" + v + ";";
+  const uint64_t settings_hash = rl::Fnv1a64(key_text);
+  spec.check_resume = [&table, &s](const rl::Metadata& metadata, const std::string& file) {
+    rl::CheckSettingsMatch(table, s, metadata, file);
+  };
+  spec.extra_columns = kExtraColumns;
+  spec.keep_best = s.keep_best;
+
+  AttackTrainResult r;
+  r.settings = s;
+  r.greedy_progress_rate = GreedyProgressRate(env, s);
+  const int threads = s.threads > 0 ? s.threads : omp_get_max_threads();
+  AttackTrainer trainer(s, env, map, def, settings_hash, threads);
+  spec.plot.title = s.task + " attack, " + s.learner + " (seed " + std::to_string(s.seed) +
+                    "): scoring rate on the progress set";
+  spec.plot.x_label = "training episodes";
+  spec.plot.references = {{std::max(1e-3, r.greedy_progress_rate), "greedy (ours)"}};
+  if (env.task.paper_learned_rate >= 0.0) {
+    spec.plot.references.insert(spec.plot.references.begin(),
+                                {env.task.paper_learned_rate, "paper RL"});
+  }
+  if (env.task.paper_greedy_rate >= 0.0) {
+    spec.plot.references.push_back({env.task.paper_greedy_rate, "paper greedy"});
+  }
+  spec.setup_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+
+  const auto evaluate = [&](const std::vector<rl::Net>&) {
+    const double tolerance = trainer.tolerance();
+    const std::vector<rl::QNets>& agents = trainer.agents();
+    const PolicyFactory learned = EachAttacker(env.num_attackers(), [&agents, tolerance](int i) {
+      return std::make_unique<QPolicy>(&agents[static_cast<size_t>(i)], 0.0, tolerance);
+    });
     AttackEvalSettings e;
     e.set = 0;
     e.episodes = s.eval_episodes;
-    e.threads = s.threads;
-    r.greedy_progress_rate = EvaluateAttack(env, greedy, e).summary.rate;
-  }
-
-  const int threads = s.threads > 0 ? s.threads : omp_get_max_threads();
-  std::vector<std::unique_ptr<AttackSkills>> skills(static_cast<size_t>(threads));
-  for (auto& sk : skills) sk = env.MakeSkills();
-  std::vector<std::unique_ptr<rl::QEvaluator>> evaluators(static_cast<size_t>(na));
-  for (int i = 0; i < na; ++i) evaluators[i] = std::make_unique<rl::QEvaluator>(&nets[i]);
-  rl::OnlineQSettings online;
-  online.lr_down = s.lr;
-  online.lr_up = optimistic ? s.lr_up : s.lr;
-
-  auto elapsed = [&]() {
-    return seconds_before +
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    e.threads = threads;
+    rl::ProgressEvaluation out;
+    out.summary = EvaluateAttack(env, learned, e).summary;
+    out.extra = {static_cast<double>(trainer.transitions()),
+                 Epsilon(s, trainer.episodes_done() - 1)};
+    return out;
   };
-  auto save_checkpoint = [&]() {
-    rl::TrainerCheckpoint ck;
-    ck.trainer = kCheckpointKind;
-    ck.settings_hash = settings_hash;
-    ck.params_hash = params_hash;
-    for (const rl::QNets& q : nets) {
-      for (const rl::Net& n : q.nets()) ck.nets.push_back(n);
+  const auto net_file = [&](const std::vector<rl::Net>& nets,
+                            const std::vector<rl::CurvePoint>& curve,
+                            const rl::CurvePoint& selected, bool complete) {
+    rl::NetFile f;
+    f.nets = nets;
+    f.feature_names = map.FeatureNames(-1);
+    f.params_hash = spec.params_hash;
+    f.metadata = rl::SettingsMetadata(table, s, rl::kSettingNetFile);
+    f.metadata.emplace_back("kind", "tactic");
+    f.metadata.emplace_back("moves", std::to_string(map.NumActions()));
+    f.metadata.emplace_back("agents", std::to_string(env.num_attackers()));
+    f.metadata.emplace_back("attack_settings", DescribeAttackSettings(env.settings));
+    f.metadata.emplace_back("episodes_done", std::to_string(trainer.episodes_done()));
+    f.metadata.emplace_back("status", complete ? "done" : "interrupted");
+    if (!curve.empty()) {
+      f.metadata.emplace_back("progress_rate", rl::ExactText(selected.progress.rate));
+      f.metadata.emplace_back("nets_from_episodes", std::to_string(selected.updates));
     }
-    for (const rl::Net& n : best_nets) ck.nets.push_back(n);
-    rl::ByteWriter out;
-    out.I64(r.episodes_done);
-    out.F64(elapsed());
-    out.F64(r.greedy_progress_rate);
-    out.I64(r.transitions);
-    out.I64(r.best_episodes);
-    out.F64(r.best_rate);
-    out.I64(point_goals);
-    out.I64(point_episodes);
-    for (const auto& l : learners) l->Save(&out);
-    ck.state = out.Take();
-    ck.metadata = resume_keys;
-    ck.metadata.emplace_back("curve", rl::CurveCsv(r.curve, kExtraColumns, /*exact=*/true));
-    rl::SaveCheckpoint(s.checkpoint, ck);
+    return f;
   };
-
-  double point_start = elapsed();
-  std::vector<AttackEpisodeResult> round;
-  while (r.episodes_done < s.episodes) {
-    const int64_t next_point = (r.episodes_done / s.eval_every + 1) * s.eval_every;
-    const int64_t end = std::min({r.episodes_done + s.batch, next_point, s.episodes});
-    const int n = static_cast<int>(end - r.episodes_done);
-    round.assign(static_cast<size_t>(n), AttackEpisodeResult{});
-    std::exception_ptr error;
-    const int64_t first = r.episodes_done;
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-    for (int k = 0; k < n; ++k) {
-      try {
-        const int64_t e = first + k;
-        const double eps = Epsilon(s, e);
-        std::vector<QPolicy> policies;
-        std::vector<AttackPolicy*> pointers;
-        policies.reserve(static_cast<size_t>(na));
-        for (int i = 0; i < na; ++i) policies.emplace_back(&nets[i], eps, tolerance);
-        for (QPolicy& p : policies) pointers.push_back(&p);
-        rl::Rng explore(rl::DeriveSeed(s.seed, static_cast<uint64_t>(e), kExploreStream));
-        EpisodeOptions options;
-        options.record = true;
-        options.explore = &explore;
-        round[k] = RunAttackEpisode(env, skills[omp_get_thread_num()].get(),
-                                    TrainingAttackStart(env, s.seed, e), pointers, options);
-      } catch (...) {
-#pragma omp critical(stormer_attack_train_error)
-        if (!error) error = std::current_exception();
-      }
-    }
-    if (error) std::rethrow_exception(error);
-    // Learn from the round, in episode order.
-    for (const AttackEpisodeResult& ep : round) {
-      point_goals += ep.outcome == AttackOutcome::kGoal ? 1 : 0;
-      ++point_episodes;
-      for (int i = 0; i < na; ++i) {
-        r.transitions += static_cast<int64_t>(ep.transitions[i].size());
-        if (nfq) {
-          learners[i]->Add(ep.transitions[i]);
-        } else {
-          for (const rl::SmdpTransition& t : ep.transitions[i]) {
-            rl::OnlineQUpdate(online, t, &nets[i], evaluators[i].get());
-          }
-        }
-      }
-    }
-    r.episodes_done = end;
-    if (nfq && (r.episodes_done % s.nfq_every == 0 || r.episodes_done == s.episodes)) {
-      for (int i = 0; i < na; ++i) {
-        const int saved = omp_get_max_threads();
-        omp_set_num_threads(threads);
-        learners[i]->Iterate(s.nfq_iterations, &nets[i]);
-        omp_set_num_threads(saved);
-      }
-    }
-    const bool point = r.episodes_done == next_point || r.episodes_done == s.episodes;
-    if (point) {
-      const PolicyFactory learned = EachAttacker(na, [&nets, tolerance](int i) {
-        return std::make_unique<QPolicy>(&nets[static_cast<size_t>(i)], 0.0, tolerance);
-      });
-      AttackEvalSettings e;
-      e.set = 0;
-      e.episodes = s.eval_episodes;
-      e.threads = threads;
-      const AttackEvalResult eval = EvaluateAttack(env, learned, e);
-      rl::CurvePoint cp;
-      cp.cycle = static_cast<int>(r.curve.size()) + 1;
-      cp.updates = r.episodes_done;
-      cp.progress = eval.summary;
-      cp.train_success =
-          point_episodes > 0 ? static_cast<double>(point_goals) / point_episodes : 0.0;
-      cp.extra = {static_cast<double>(r.transitions), Epsilon(s, r.episodes_done - 1)};
-      cp.seconds = elapsed();
-      cp.cycle_seconds = cp.seconds - point_start;
-      r.curve.push_back(cp);
-      if (s.keep_best && cp.progress.rate > r.best_rate) {
-        r.best_rate = cp.progress.rate;
-        r.best_episodes = r.episodes_done;
-        best_nets.clear();
-        for (const rl::QNets& q : nets) {
-          for (const rl::Net& n : q.nets()) best_nets.push_back(n);
-        }
-      }
-      point_goals = point_episodes = 0;
-      point_start = cp.seconds;
-      save_checkpoint();
-      if (callbacks.progress) callbacks.progress(cp);
-    }
-    if (callbacks.stop && callbacks.stop->load() && r.episodes_done < s.episodes) {
-      if (!point) save_checkpoint();
-      r.stopped = true;
-      break;
-    }
+  rl::TrainingCallbacks cb;
+  cb.progress = callbacks.progress;
+  cb.stop = callbacks.stop;
+  const rl::TrainingRunResult run = rl::RunTraining(&trainer, spec, evaluate, net_file, cb);
+  r.stopped = run.stopped;
+  r.resumed = run.resumed;
+  r.episodes_done = trainer.episodes_done();
+  r.transitions = trainer.transitions();
+  r.wall_seconds = run.wall_seconds;
+  r.curve = run.curve;
+  if (s.keep_best && run.selected_cycle >= 1) {
+    const rl::CurvePoint& best = run.curve[static_cast<size_t>(run.selected_cycle - 1)];
+    r.best_episodes = best.updates;
+    r.best_rate = best.progress.rate;
   }
-  r.wall_seconds = elapsed();
-  const std::string status = r.stopped ? "interrupted" : "done";
-  std::vector<rl::QNets> written = nets;
-  if (s.keep_best && !best_nets.empty()) {
-    for (int i = 0; i < na; ++i) {
-      written[i] = rl::QNets(
-          &map, std::vector<rl::Net>(best_nets.begin() + i * nm, best_nets.begin() + (i + 1) * nm));
-    }
-  }
-  rl::SaveNetFile(s.out, MakeNetFile(s, env, map, written, r, status));
-  WriteCurves(s, env, r);
   return r;
 }
 

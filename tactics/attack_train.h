@@ -2,23 +2,18 @@
 // its own per-move Q nets (23 in 2v1 / 2v2), learning from the same costs without seeing each
 // other's choices.
 //
-// Learners:
-//   iql         online SMDP Q-learning, one gradient step per transition, step size lr
-//   optimistic  the same with asymmetric step sizes (lr when the target lowers Q, lr_up when it
-//               raises it) and the coordination tie-break (keep the previous move when its Q is
-//               within `tolerance` of the least): the softened Lauer-Riedmiller rule
-//   nfq         growing-batch NFQ: every nfq_every episodes, nfq_iterations fits of fresh nets
-//               with Rprop on all transitions so far
+// The learners are a table (attack_learner.h: iql, optimistic, nfq); each attacker has its own.
 // Exploration: epsilon-greedy, epsilon falling linearly from epsilon_start to epsilon_end over
 // the run's episodes.
 //
 // Data flow per round: `batch` training episodes (TrainingAttackStart(seed, e)) are played in
 // parallel with the nets frozen, each with its own exploration stream; their transitions are
-// then applied in episode order (agent 0's, then agent 1's, ...). So results are identical for any
-// thread count, and a run resumed from a checkpoint (taken at a round boundary) ends with exactly
-// the nets of an uninterrupted one. Every eval_every episodes the greedy policy is scored on the
-// progress set (held-out set 0, eval_episodes episodes): a learning-curve point, a checkpoint,
-// and a progress report.
+// then handed to the learners in episode order (agent 0's, then agent 1's, ...). So results are
+// identical for any thread count. The run is librl's training run (training_run.h), one learning
+// cycle per eval_every episodes: after each, the greedy policy is scored on the progress set
+// (held-out set 0, eval_episodes episodes) for a learning-curve point, a checkpoint and a progress
+// report; a stop (Ctrl-C) is taken after the current round with a checkpoint inside the cycle,
+// and a resumed run ends with exactly the nets of an uninterrupted one.
 //
 // Online Q-learning is noisy from point to point; with keep_best (the default) the net file holds
 // the nets of the curve point with the best progress-set rate (earliest on ties), a selection on
@@ -40,13 +35,15 @@
 #include "librl/settings_table.h"
 #include "librl/smdp_q.h"
 #include "tactics/attack_eval.h"
+#include "tactics/attack_learner.h"
 
 namespace stormer::tactics {
 
 /// Everything a training run is given.
 struct AttackTrainSettings {
   std::string task = "2v1";            // a task of the table (attack_task.h)
-  std::string learner = "optimistic";  // iql, optimistic or nfq
+  std::string learner = "optimistic";  // a learner of the table (attack_learner.h)
+  LearnerKnobs knobs;                  // that learner's knobs (its flags; unset: its defaults)
   std::string preset = "v19";          // physics and the skills' nets
   std::string nets_dir;                // the skills' nets ("" = DataDir()/nets)
   uint64_t seed = 1;
@@ -55,15 +52,8 @@ struct AttackTrainSettings {
   int batch = 50;            // episodes per round (played with frozen nets)
   double epsilon_start = 0.1;
   double epsilon_end = 0.02;
-  double lr = 0.3;            // iql step; optimistic: step when the target lowers Q
-  double lr_up = 0.06;        // optimistic: step when the target raises Q
-  double tolerance = 0.005;   // optimistic: coordination tie-break
   std::string hidden = "16";  // hidden layer sizes, comma-separated
   double init_range = 0.1;    // initial weights uniform in [-this, this]
-  int nfq_every = 500;        // nfq: episodes between fits
-  int nfq_iterations = 1;     // nfq: iterations per fit
-  int nfq_epochs = 30;        // nfq: Rprop epochs per iteration
-  bool nfq_reinit = false;    // nfq: fresh nets per iteration (else warm start)
   int eval_every = 2000;      // episodes between learning-curve points
   int eval_episodes = 200;    // progress-set episodes per point
   std::string out;            // net file ("" = tactic-<task>-<learner>-seed<N>.net)

@@ -72,8 +72,10 @@ AttackTrainSettings Short(const std::string& task, const std::string& learner,
   s.batch = 20;
   s.eval_every = 60;
   s.eval_episodes = 20;
-  s.nfq_every = 40;
-  s.nfq_epochs = 10;
+  if (learner == "nfq") {
+    s.knobs.Set("nfq_every", "40");
+    s.knobs.Set("nfq_epochs", "10");
+  }
   s.out = dir + "/" + task + "-" + learner + ".net";
   return s;
 }

@@ -28,9 +28,11 @@ AttackTrainSettings Tiny(const std::string& learner, const std::string& dir) {
   s.batch = 10;
   s.eval_every = 30;
   s.eval_episodes = 12;
-  s.nfq_every = 20;
-  s.nfq_iterations = 1;
-  s.nfq_epochs = 15;
+  if (learner == "nfq") {
+    s.knobs.Set("nfq_every", "20");
+    s.knobs.Set("nfq_iterations", "1");
+    s.knobs.Set("nfq_epochs", "15");
+  }
   s.out = dir + "/" + learner + ".net";
   return s;
 }
@@ -107,48 +109,72 @@ TEST_P(AttackTrainTest, AStoppedRunResumesBitIdentically) {
   EXPECT_EQ(std::stod(file.Metadata("progress_rate")), best);
   // Another learner's settings are refused.
   AttackTrainSettings other = cut;
-  other.lr = 0.5;
+  other.knobs.Set("lr", "0.5");
   EXPECT_THROW(TrainAttack(other), std::exception);
   std::filesystem::remove_all(dir);
 }
 
-// A checkpoint whose checksum is valid but whose numbers are not: the elapsed time NaN (it
-// resumed, wrote a nan curve row, and the run's next checkpoint was then refused), or a rate
-// outside [0, 1]. Refused on resume, naming the file and the number.
+// A checkpoint whose checksum is valid but whose numbers are not (the former state's NaN elapsed
+// time resumed, wrote a nan curve row, and the run's next checkpoint was then refused): a
+// non-finite time in the curve or of an unfinished cycle, a NaN best rate, a count out of range.
+// Refused on resume, naming the file and the number.
 TEST(AttackTrainCheckpointTest, NonFiniteOrOutOfRangeNumbersAreRefusedOnResume) {
   const std::string dir = rl::testing::TempPath("tactics", "attack_train_nan");
   std::filesystem::create_directories(dir);
   AttackTrainSettings s = Tiny("iql", dir);
-  std::atomic<bool> stop{true};
+  std::atomic<bool> stop{false};
   AttackTrainCallbacks callbacks;
   callbacks.stop = &stop;
+  callbacks.progress = [&stop](const rl::CurvePoint&) { stop = true; };
   ASSERT_TRUE(TrainAttack(s, callbacks).stopped);
   const std::string ckpt = dir + "/iql.ckpt";
   const rl::TrainerCheckpoint good = rl::LoadCheckpoint(ckpt);
-  // The state: episodes (i64), elapsed seconds (f64), greedy's rate (f64), ...
-  auto with_double_at = [&](size_t offset, double v) {
+  auto with_metadata = [&](const std::string& key, const std::string& value) {
     rl::TrainerCheckpoint c = good;
-    std::memcpy(c.state.data() + offset, &v, sizeof v);
+    bool found = false;
+    for (auto& [k, v] : c.metadata) {
+      if (k == key) {
+        v = value;
+        found = true;
+      }
+    }
+    if (!found) c.metadata.emplace_back(key, value);
     rl::SaveCheckpoint(ckpt, c);
   };
+  std::string curve = rl::MetadataValue(good.metadata, "curve");
+  ASSERT_FALSE(curve.empty());
+  const size_t last_comma = curve.find_last_of(',', curve.size() - 2);
+  const std::string nan_curve = curve.substr(0, last_comma + 1) + "nan\n";
   s.resume = true;
   const struct {
-    size_t offset;
-    double value;
+    std::string key, value;
     const char* message;
-  } cases[] = {{8, std::numeric_limits<double>::quiet_NaN(), "the elapsed time is not finite"},
-               {8, std::numeric_limits<double>::infinity(), "the elapsed time is not finite"},
-               {8, -1.0, "negative elapsed time"},
-               {16, std::numeric_limits<double>::quiet_NaN(), "greedy's progress-set rate is not"},
-               {16, 1.5, "greedy's progress-set rate outside [0, 1]"}};
+  } cases[] = {{"partial_seconds", "nan", "bad partial_seconds"},
+               {"partial_seconds", "-1", "bad partial_seconds"},
+               {"best_rate", "nan", "bad best-cycle record"},
+               {"curve", nan_curve, "(curve)"}};
   for (const auto& c : cases) {
-    with_double_at(c.offset, c.value);
+    with_metadata(c.key, c.value);
     try {
       TrainAttack(s);
       ADD_FAILURE() << c.message;
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find(ckpt), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    }
+  }
+  // The state: cycles, episodes, transitions, this cycle's training goals and episodes (i64).
+  {
+    rl::TrainerCheckpoint c = good;
+    const int64_t goals = 5;
+    std::memcpy(c.state.data() + 24, &goals, sizeof goals);  // more goals than episodes
+    rl::SaveCheckpoint(ckpt, c);
+    try {
+      TrainAttack(s);
+      ADD_FAILURE() << "a count out of range";
     } catch (const rl::FileError& e) {
       EXPECT_EQ(e.file(), ckpt);
-      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("a count out of range"), std::string::npos);
     }
   }
   rl::SaveCheckpoint(ckpt, good);
