@@ -113,7 +113,8 @@ int main(int argc, char** argv) {
   app.add_option("--presets", presets, "--skill: presets (names or conf files)")
       ->capture_default_str();
   app.add_option("--rcg-dir", attack.rcg_dir,
-                 "--tactics: directory for the .rcg logs of a few episodes per policy ('' = none)")
+                 "--tactics: directory for the .rcg logs of a few episodes per policy (default: "
+                 "none)")
       ->capture_default_str();
   app.add_option("--tactic-nets", attack.tactic_nets_dir,
                  "--tactics: directory of the tactic-*.net and ppq-*.net files (default: "

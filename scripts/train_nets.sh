@@ -34,12 +34,13 @@ for preset in v19 paper; do
 done
 rm -f "$out"/*.ckpt
 
-# The attack (v19 only: the task was calibrated under v19). Each learner with seeds 1, 2, 3; the
-# shipped file is the seed whose best curve point has the highest progress-set rate (column
-# successes of the CSV; ties: the lower seed). NFQ runs 6000 episodes (fits are its cost).
+# The attack (v19 only: the task was calibrated under v19), for 2v1, 2v2 and 3v2. Each learner
+# with seeds 1, 2, 3; the shipped file is the seed whose best curve point has the highest
+# progress-set rate (column successes of the CSV; ties: the lower seed). NFQ runs 6000 episodes
+# (fits are its cost).
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-for task in 2v1 2v2; do
+for task in 2v1 2v2 3v2; do
   "$bin/train-ppq" --task "$task" --seed 1 --threads "$threads" --out "$out/ppq-$task-v19.net"
   for learner in iql optimistic nfq; do
     extra=()
@@ -48,7 +49,7 @@ for task in 2v1 2v2; do
     best_goals=-1
     for seed in 1 2 3; do
       base="$work/tactic-$task-$learner-v19-seed$seed"
-      "$bin/train-$task" --learner "$learner" --seed "$seed" --threads "$threads" --quiet \
+      "$bin/train-attack" --task "$task" --learner "$learner" --seed "$seed" --threads "$threads" --quiet \
         "${extra[@]}" --out "$base.net"
       goals=$(tail -n +2 "$base.csv" | cut -d, -f6 | sort -n | tail -1)
       if [ "$goals" -gt "$best_goals" ]; then

@@ -34,9 +34,9 @@ struct AttackBenchSettings {
   uint64_t test_set = 1;        // the evaluation episodes' set (1 = the documented benchmark set)
   int episodes = 1000;
   int threads = 0;
-  std::string rcg_dir = "rcg";  // "" = no logs
-  int rcg_episodes = 2;         // logged episodes per policy
-  bool allow_missing = false;   // skip a policy whose nets are missing (else an error)
+  std::string rcg_dir;         // the .rcg logs' folder ("" = no logs: written only where asked)
+  int rcg_episodes = 2;        // logged episodes per policy
+  bool allow_missing = false;  // skip a policy whose nets are missing (else an error)
 };
 
 /// One row.

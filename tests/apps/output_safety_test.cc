@@ -254,6 +254,19 @@ TEST(OutputSafetyTest, ThePrintedResumeCommandOfEveryTrainerRunsToTheUninterrupt
   }
 }
 
+// The benchmark writes files only where asked: run in an empty folder without --rcg-dir (it used
+// to make rcg/ in whatever folder the user stood in), it leaves the folder empty.
+TEST(OutputSafetyTest, TheBenchmarkWritesNoFileUnlessAsked) {
+  const ScratchDir dir;
+  const std::string folder = dir.File("cwd");
+  std::filesystem::create_directories(folder);
+  RunTool({"/bin/sh", "-c",
+           "cd '" + folder + "' && exec '" + ToolPath("benchmark") +
+               "' --tactics --tasks 2v1 --episodes 3 --threads 1"},
+          dir.File("bench"));
+  EXPECT_TRUE(std::filesystem::is_empty(folder));
+}
+
 TEST(OutputSafetyTest, AnInterruptedDemoLeavesTheOldLogAndNoTemporaryFile) {
   for (const int sig : {SIGINT, SIGTERM}) {
     const ScratchDir dir;
