@@ -40,6 +40,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(STORMER_ROOT ${PROJECT_SOURCE_DIR})
 
 add_subdirectory(libio)
+add_subdirectory(libreport)
 add_subdirectory(libsim)
 if(EXISTS ${PROJECT_SOURCE_DIR}/librl/CMakeLists.txt)
   add_subdirectory(librl)

@@ -29,7 +29,9 @@
 #include <vector>
 
 #include "apps/cli.h"
+#include "libreport/result_row.h"
 #include "libsim/bench/sim_bench.h"
+#include "libsim/bench/sim_rows.h"
 #include "libsim/params.h"
 #include "libsim/soak.h"
 #include "skills/skill_table.h"
@@ -44,6 +46,157 @@ std::vector<const stormer::skills::SkillDef*> Skills(const std::string& name) {
   const stormer::skills::SkillDef* def = stormer::skills::FindSkill(name);
   if (def == nullptr) throw std::invalid_argument("unknown skill '" + name + "'");
   return {def};
+}
+
+// What one runner reports: a heading, its rows, lines after the table, notes for stderr. The
+// rows print as one table, or as several (`tables`: the row counts of each, in order).
+struct Section {
+  std::string heading;
+  std::vector<stormer::report::Row> rows;
+  std::vector<size_t> tables;  // empty: one table
+  std::string footer;
+  std::vector<std::string> notes;
+  int exit_code = 0;
+  bool heading_printed = false;  // printed before the (long) run, with its blank line
+};
+
+Section TacticsSection(const stormer::tactics::AttackBenchSettings& attack) {
+  Section s;
+  for (const stormer::tactics::AttackBenchRow& r :
+       stormer::tactics::RunAttackBenchmark(attack, &s.notes)) {
+    s.rows.push_back(stormer::tactics::ResultRow(r));
+  }
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "benchmark --tactics: preset %s, %d held-out episodes per row (set %llu), noisy "
+                "simulator; scored = goals; cycles = mean cycles to a goal; p McNemar: the policy "
+                "against greedy on the same episodes; paper: Riedmiller et al. 2000\n",
+                attack.preset.c_str(), attack.episodes,
+                static_cast<unsigned long long>(attack.test_set));
+  s.heading = buf;
+  return s;
+}
+
+Section SimSection(const std::string& preset, const stormer::sim::SimBenchSettings& settings,
+                   const stormer::skills::SkillBenchSettings& bench, double decide_seconds) {
+  namespace skills = stormer::skills;
+  Section s;
+  const stormer::sim::Params params = stormer::sim::LoadPreset(preset);
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "benchmark --sim: preset %s, %.2f s per measurement, batch of %d worlds\n",
+                preset.c_str(), settings.seconds, settings.batch_worlds);
+  s.heading = buf;
+  for (const stormer::sim::SimBenchRow& r : stormer::sim::RunSimBenchmarks(params, settings)) {
+    s.rows.push_back(stormer::sim::ResultRow(r));
+  }
+  // Full skill decisions from real world states, where lookahead spends the simulator's model:
+  // one row per skill (the kick's speed classes summed), one core, the shipped nets.
+  std::vector<stormer::report::Row> decide;
+  omp_set_num_threads(1);
+  for (const char* name : {"kick", "intercept", "dribble"}) {
+    skills::SkillBenchSettings one = bench;
+    one.presets = {preset};
+    const std::vector<skills::DecideRow> parts =
+        skills::RunDecideBenchmark(*skills::FindSkill(name), one, decide_seconds, &s.notes);
+    decide.push_back(
+        skills::ResultRow(skills::SumDecideRows(std::string("decide-") + name, parts)));
+  }
+  omp_set_num_threads(settings.threads > 0 ? settings.threads : omp_get_num_procs());
+  // The decisions are a table of their own under the throughput table (and follow it in JSON).
+  s.tables = {s.rows.size(), decide.size()};
+  for (stormer::report::Row& r : decide) s.rows.push_back(std::move(r));
+  return s;
+}
+
+Section SkillSection(const stormer::skills::SkillDef& def,
+                     const stormer::skills::SkillBenchSettings& bench) {
+  namespace skills = stormer::skills;
+  Section s;
+  const skills::SkillBenchReport report = skills::RunSkillBenchmark(def, bench);
+  s.notes = report.notes;
+  for (const skills::SkillBenchRow& r : report.rows) s.rows.push_back(skills::ResultRow(r));
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "benchmark --skill %s: %d held-out starts per row (set %llu), greedy policies, "
+                "noisy simulator; p McNemar: learned vs baseline, paired\n",
+                def.name.c_str(), bench.episodes, static_cast<unsigned long long>(bench.test_set));
+  s.heading = buf;
+  return s;
+}
+
+Section DecideSection(const std::vector<const stormer::skills::SkillDef*>& defs,
+                      const stormer::skills::SkillBenchSettings& bench, double decide_seconds) {
+  namespace skills = stormer::skills;
+  Section s;
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);  // decisions per second per core
+  for (const skills::SkillDef* def : defs) {
+    for (const skills::DecideRow& r :
+         skills::RunDecideBenchmark(*def, bench, decide_seconds, &s.notes)) {
+      s.rows.push_back(skills::ResultRow(r));
+    }
+  }
+  omp_set_num_threads(threads);
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "benchmark --decide: learned skill decisions (Command) per second on one core, "
+                "from held-out episodes (set %llu), preset %s\n",
+                static_cast<unsigned long long>(bench.test_set), bench.presets.front().c_str());
+  s.heading = buf;
+  return s;
+}
+
+Section TrainSection(const stormer::skills::SkillDef& def,
+                     const stormer::skills::TrainBenchSettings& train, const std::string& preset,
+                     bool json, std::vector<stormer::skills::TrainBenchRow>* all) {
+  namespace skills = stormer::skills;
+  Section s;
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "benchmark --train %s: preset %s, seed %llu, fresh nets until %.3f success on the "
+                "held-out progress set (set 0), at most %d cycles\n",
+                def.name.c_str(), preset.c_str(), static_cast<unsigned long long>(train.seed),
+                train.target > 0.0 ? train.target : def.train_target, train.max_cycles);
+  s.heading = buf;
+  // The heading goes out before the (long) training, the progress lines on stderr.
+  if (!json) {
+    std::printf("\n%s", s.heading.c_str());
+    std::fflush(stdout);
+    s.heading.clear();
+    s.heading_printed = true;
+  }
+  const auto progress = [](const std::string& task, const stormer::rl::CurvePoint& p) {
+    std::fprintf(stderr, "  %s cycle %d: %lld updates, success %.3f, %.1f s\n", task.c_str(),
+                 p.cycle, static_cast<long long>(p.updates), p.progress.rate, p.seconds);
+  };
+  for (const skills::TrainBenchRow& r : skills::RunTrainBenchmark(def, train, progress)) {
+    s.rows.push_back(skills::ResultRow(r));
+    all->push_back(r);
+  }
+  return s;
+}
+
+Section SoakSection(const std::string& preset, const stormer::sim::SoakSettings& soak, bool json) {
+  Section s;
+  const stormer::sim::Params params = stormer::sim::LoadPreset(preset);
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "benchmark --soak: preset %s, seed %llu, %lld cycles of refereed 2v2 and 11v11 "
+                "games, random legal and illegal commands, invariants checked every cycle\n",
+                preset.c_str(), static_cast<unsigned long long>(soak.seed),
+                static_cast<long long>(soak.cycles));
+  if (!json) {
+    std::printf("\n%s", buf);
+    std::fflush(stdout);
+    s.heading_printed = true;
+  }
+  const stormer::sim::SoakResult r = stormer::sim::RunSoak(params, soak);
+  for (const std::string& v : r.first_violations) s.notes.push_back("soak violation: " + v);
+  s.rows.push_back(stormer::sim::SoakRow(r, preset, soak.seed));
+  s.footer = stormer::sim::SoakCoverageText(r);
+  if (r.violations > 0) s.exit_code = 1;
+  return s;
 }
 
 }  // namespace
@@ -166,7 +319,6 @@ int main(int argc, char** argv) {
         (bench_skills.size() > 1 || train_skills.size() > 1)) {
       throw std::invalid_argument("--variants: name one skill, not all");
     }
-    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     if (tactics_rows) {
       attack.tasks = apps::ListFlag(tasks, "--tasks", /*allow_empty=*/false);
       attack.preset = preset;
@@ -175,214 +327,50 @@ int main(int argc, char** argv) {
       attack.episodes = bench.episodes;
       attack.threads = settings.threads;
       attack.allow_missing = bench.allow_missing;
-      std::vector<std::string> notes;
-      const std::vector<stormer::tactics::AttackBenchRow> attack_rows =
-          stormer::tactics::RunAttackBenchmark(attack, &notes);
-      for (const std::string& note : notes) std::fprintf(stderr, "benchmark: %s\n", note.c_str());
-      if (json) {
-        for (const auto& r : attack_rows) rows.push_back(stormer::tactics::AttackBenchRowJson(r));
-      } else {
-        std::printf(
-            "benchmark --tactics: preset %s, %d held-out episodes per row (set %llu), noisy "
-            "simulator; scored = goals; cycles = mean cycles to a goal; p McNemar: the policy "
-            "against greedy on the same episodes; paper: Riedmiller et al. 2000\n%s",
-            preset.c_str(), attack.episodes, static_cast<unsigned long long>(attack.test_set),
-            stormer::tactics::AttackBenchTable(attack_rows).c_str());
-      }
-      std::fflush(stdout);
     }
-    if (sim) {
-      const stormer::sim::Params params = stormer::sim::LoadPreset(preset);
-      if (!json) {
-        std::printf("benchmark --sim: preset %s, %.2f s per measurement, batch of %d worlds\n",
-                    preset.c_str(), settings.seconds, settings.batch_worlds);
-        std::printf("%-16s %8s %14s %16s\n", "task", "threads", "cycles", "cycles/s");
-      }
-      for (const stormer::sim::SimBenchRow& r : stormer::sim::RunSimBenchmarks(params, settings)) {
-        if (json) {
-          nlohmann::ordered_json row = {{"task", r.task},
-                                        {"threads", r.threads},
-                                        {"cycles", r.cycles},
-                                        {"seconds", r.seconds},
-                                        {"cycles_per_s", r.cycles_per_s}};
-          if (r.task == "sim-2v2-batch") row["fast_fraction"] = r.fast_fraction;
-          rows.push_back(std::move(row));
-        } else {
-          std::printf("%-16s %8d %14.0f %16.4g", r.task.c_str(), r.threads, r.cycles,
-                      r.cycles_per_s);
-          if (r.task == "sim-2v2-batch") {
-            std::printf("   (%.1f%% of world-cycles on the fast path)", 100.0 * r.fast_fraction);
-          }
-          std::printf("\n");
-        }
-      }
-      // Full skill decisions from real world states, where lookahead spends the simulator's
-      // model: one row per skill (the kick's speed classes summed), one core, the shipped nets.
-      std::vector<skills::DecideRow> sim_decide;
-      omp_set_num_threads(1);
-      for (const char* name : {"kick", "intercept", "dribble"}) {
-        std::vector<std::string> notes;
-        skills::SkillBenchSettings one = bench;
-        one.presets = {preset};
-        const std::vector<skills::DecideRow> parts =
-            skills::RunDecideBenchmark(*skills::FindSkill(name), one, decide_seconds, &notes);
-        for (const std::string& note : notes) std::fprintf(stderr, "benchmark: %s\n", note.c_str());
-        sim_decide.push_back(skills::SumDecideRows(std::string("decide-") + name, parts));
-      }
-      omp_set_num_threads(settings.threads > 0 ? settings.threads : omp_get_num_procs());
-      if (json) {
-        for (const skills::DecideRow& r : sim_decide) rows.push_back(skills::DecideRowJson(r));
-      } else {
-        std::printf("\n%s", skills::DecideTable(sim_decide).c_str());
-      }
-    }
-    for (const skills::SkillDef* def : bench_skills) {
-      const skills::SkillBenchReport report = skills::RunSkillBenchmark(*def, bench);
-      for (const std::string& note : report.notes)
+    // Each runner's section is printed as soon as it is done (or kept for the JSON array).
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    int exit_code = 0;
+    bool first = true;
+    const auto emit = [&](const Section& section) {
+      for (const std::string& note : section.notes) {
         std::fprintf(stderr, "benchmark: %s\n", note.c_str());
+      }
       if (json) {
-        for (const skills::SkillBenchRow& r : report.rows) {
-          rows.push_back(skills::SkillBenchRowJson(r));
-        }
+        stormer::report::AppendJson(section.rows, &rows);
       } else {
-        std::printf(
-            "\nbenchmark --skill %s: %d held-out starts per row (set %llu), greedy policies, "
-            "noisy simulator; p McNemar: learned vs baseline, paired\n%s",
-            def->name.c_str(), bench.episodes, static_cast<unsigned long long>(bench.test_set),
-            skills::SkillBenchTable(report.rows).c_str());
-      }
-      std::fflush(stdout);
-    }
-    if (!decide_skills.empty()) {
-      std::vector<skills::DecideRow> decide_rows;
-      omp_set_num_threads(1);  // decisions per second per core
-      for (const skills::SkillDef* def : decide_skills) {
-        std::vector<std::string> notes;
-        for (skills::DecideRow& r :
-             skills::RunDecideBenchmark(*def, bench, decide_seconds, &notes)) {
-          decide_rows.push_back(std::move(r));
+        std::string tables;
+        size_t from = 0;
+        for (size_t count :
+             section.tables.empty() ? std::vector<size_t>{section.rows.size()} : section.tables) {
+          const std::vector<stormer::report::Row> part(
+              section.rows.begin() + static_cast<std::ptrdiff_t>(from),
+              section.rows.begin() + static_cast<std::ptrdiff_t>(from + count));
+          tables += (from ? "\n" : "") + stormer::report::Table(part);
+          from += count;
         }
-        for (const std::string& note : notes) std::fprintf(stderr, "benchmark: %s\n", note.c_str());
-      }
-      omp_set_num_threads(settings.threads > 0 ? settings.threads : omp_get_num_procs());
-      for (const skills::DecideRow& r : decide_rows) {
-        if (json) rows.push_back(skills::DecideRowJson(r));
-      }
-      if (!json) {
-        std::printf(
-            "\nbenchmark --decide: learned skill decisions (Command) per second on one "
-            "core, from held-out episodes (set %llu), preset %s\n%s",
-            static_cast<unsigned long long>(bench.test_set), bench.presets.front().c_str(),
-            skills::DecideTable(decide_rows).c_str());
+        std::printf("%s%s%s%s", first || section.heading_printed ? "" : "\n",
+                    section.heading.c_str(), tables.c_str(), section.footer.c_str());
+        first = false;
       }
       std::fflush(stdout);
-    }
+      if (section.exit_code != 0) exit_code = section.exit_code;
+    };
+    if (tactics_rows) emit(TacticsSection(attack));
+    if (sim) emit(SimSection(preset, settings, bench, decide_seconds));
+    for (const skills::SkillDef* def : bench_skills) emit(SkillSection(*def, bench));
+    if (!decide_skills.empty()) emit(DecideSection(decide_skills, bench, decide_seconds));
     std::vector<skills::TrainBenchRow> all_train;
     for (const skills::SkillDef* def : train_skills) {
-      if (!json) {
-        std::printf(
-            "\nbenchmark --train %s: preset %s, seed %llu, fresh nets until %.3f success on the "
-            "held-out progress set (set 0), at most %d cycles\n",
-            def->name.c_str(), preset.c_str(), static_cast<unsigned long long>(train_bench.seed),
-            train_bench.target > 0.0 ? train_bench.target : def->train_target,
-            train_bench.max_cycles);
-      }
-      const auto progress = [&](const std::string& task, const stormer::rl::CurvePoint& p) {
-        std::fprintf(stderr, "  %s cycle %d: %lld updates, success %.3f, %.1f s\n", task.c_str(),
-                     p.cycle, static_cast<long long>(p.updates), p.progress.rate, p.seconds);
-      };
-      const std::vector<skills::TrainBenchRow> train_rows =
-          skills::RunTrainBenchmark(*def, train_bench, progress);
-      for (const skills::TrainBenchRow& r : train_rows) {
-        if (json) rows.push_back(skills::TrainBenchRowJson(r));
-        all_train.push_back(r);
-      }
-      if (!json) std::printf("%s", skills::TrainBenchTable(train_rows).c_str());
-      std::fflush(stdout);
+      emit(TrainSection(*def, train_bench, preset, json, &all_train));
     }
     if (train_skills.size() > 1) {
-      // The whole cost of learning every move: each move's total (or its only row).
-      skills::TrainBenchRow total;
-      total.task = "train-all";
-      total.preset = preset;
-      total.reached = true;
-      total.progress.rate = 1.0;
-      for (const skills::SkillDef* def : train_skills) {
-        const std::string prefix = "train-" + def->name;
-        const skills::TrainBenchRow* last = nullptr;
-        for (const skills::TrainBenchRow& r : all_train) {
-          if (r.task.rfind(prefix, 0) == 0) last = &r;
-        }
-        if (last == nullptr) continue;
-        total.threads = last->threads;
-        total.reached = total.reached && last->reached;
-        total.cycles += last->cycles;
-        total.updates += last->updates;
-        total.seconds += last->seconds;
-        if (last->progress.rate < total.progress.rate) total.progress = last->progress;
-      }
-      if (json) {
-        rows.push_back(skills::TrainBenchRowJson(total));
-      } else {
-        std::printf("\nevery move from fresh nets to its target, one after another:\n%s",
-                    skills::TrainBenchTable({total}).c_str());
-      }
+      Section total;
+      total.heading = "every move from fresh nets to its target, one after another:\n";
+      total.rows.push_back(skills::ResultRow(skills::TrainTotal(all_train, train_skills, preset)));
+      emit(total);
     }
-    int exit_code = 0;
-    if (soak) {
-      const stormer::sim::Params params = stormer::sim::LoadPreset(preset);
-      if (!json) {
-        std::printf(
-            "\nbenchmark --soak: preset %s, seed %llu, %lld cycles of refereed 2v2 and 11v11 "
-            "games, random legal and illegal commands, invariants checked every cycle\n",
-            preset.c_str(), static_cast<unsigned long long>(soak_settings.seed),
-            static_cast<long long>(soak_settings.cycles));
-        std::fflush(stdout);
-      }
-      const stormer::sim::SoakResult r = stormer::sim::RunSoak(params, soak_settings);
-      for (const std::string& v : r.first_violations) {
-        std::fprintf(stderr, "benchmark: soak violation: %s\n", v.c_str());
-      }
-      if (json) {
-        rows.push_back({{"task", "soak"},
-                        {"preset", preset},
-                        {"seed", soak_settings.seed},
-                        {"cycles", r.cycles},
-                        {"games", r.games},
-                        {"violations", r.violations},
-                        {"seconds", r.seconds},
-                        {"cycles_per_s", r.cycles_per_s},
-                        {"rss_start_kb", r.rss_start_kb},
-                        {"rss_warm_kb", r.rss_warm_kb},
-                        {"rss_end_kb", r.rss_end_kb},
-                        {"rss_growth_kb", r.rss_growth_kb}});
-      } else {
-        std::printf("%-8s %14s %8s %10s %12s %12s %10s %16s\n", "task", "cycles", "games",
-                    "seconds", "cycles/s", "violations", "RSS kB", "RSS growth kB");
-        std::printf("%-8s %14lld %8lld %10.1f %12.4g %12lld %10lld %16lld\n", "soak",
-                    static_cast<long long>(r.cycles), static_cast<long long>(r.games), r.seconds,
-                    r.cycles_per_s, static_cast<long long>(r.violations),
-                    static_cast<long long>(r.rss_end_kb), static_cast<long long>(r.rss_growth_kb));
-        std::printf(
-            "resident memory: %lld kB at the start, %lld kB after the first two games, %lld kB "
-            "at the end\n"
-            "coverage: %lld commands (%lld with illegal arguments, %lld for absent players), "
-            "%lld kicks, %lld catches, %lld tackles, %lld moves, %lld goals, %lld balls out, "
-            "%lld post hits, %lld mode changes, %lld games ended by a catch fault; farthest "
-            "ball %.2f m beyond a pitch line, farthest player %.2f m beyond the margin\n",
-            static_cast<long long>(r.rss_start_kb), static_cast<long long>(r.rss_warm_kb),
-            static_cast<long long>(r.rss_end_kb), static_cast<long long>(r.commands),
-            static_cast<long long>(r.garbage_commands), static_cast<long long>(r.absent_commands),
-            static_cast<long long>(r.kicks), static_cast<long long>(r.catches),
-            static_cast<long long>(r.tackles), static_cast<long long>(r.moves),
-            static_cast<long long>(r.goals), static_cast<long long>(r.ball_out),
-            static_cast<long long>(r.post_collisions), static_cast<long long>(r.mode_changes),
-            static_cast<long long>(r.catch_fault_games), r.max_ball_beyond_pitch,
-            r.max_player_beyond_margin);
-      }
-      std::fflush(stdout);
-      if (r.violations > 0) exit_code = 1;
-    }
+    if (soak) emit(SoakSection(preset, soak_settings, json));
     if (json) std::cout << rows.dump(1) << "\n";
     return exit_code;
   });

@@ -224,57 +224,36 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
   return rows;
 }
 
-nlohmann::ordered_json AttackBenchRowJson(const AttackBenchRow& r) {
-  nlohmann::ordered_json j;
-  j["task"] = r.task;
-  j["policy"] = r.policy;
-  j["n"] = r.summary.n;
-  j["successes"] = r.summary.successes;
-  j["rate"] = r.summary.rate;
-  j["ci95"] = {r.summary.ci95.lo, r.summary.ci95.hi};
-  j["mean_cycles"] = r.summary.mean_steps;
-  j["p_mcnemar"] =
-      r.policy == "greedy" ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.p_mcnemar);
-  j["only_policy"] = r.only_policy;
-  j["only_greedy"] = r.only_greedy;
-  j["paper_rate"] =
-      r.paper_rate < 0.0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.paper_rate);
-  j["lost"] = r.lost;
-  j["out"] = r.out;
-  j["timeouts"] = r.timeouts;
-  j["mean_passes"] = r.mean_passes;
-  j["nets"] = r.source;
-  j["seconds"] = r.seconds;
-  return j;
-}
-
-std::string AttackBenchTable(const std::vector<AttackBenchRow>& rows) {
-  std::string out;
-  char line[256];
-  std::snprintf(line, sizeof line, "%-5s %-11s %6s %7s %17s %8s %10s %7s %5s %5s %5s %7s\n", "task",
-                "policy", "n", "scored", "95% CI", "cycles", "p McNemar", "paper", "lost", "out",
-                "time", "passes");
-  out += line;
-  for (const AttackBenchRow& r : rows) {
-    char p[32], paper[32];
-    if (r.policy == "greedy") {
-      std::snprintf(p, sizeof p, "%s", "-");
-    } else {
-      std::snprintf(p, sizeof p, "%.2g", r.p_mcnemar);
-    }
-    if (r.paper_rate < 0.0) {
-      std::snprintf(paper, sizeof paper, "%s", "-");
-    } else {
-      std::snprintf(paper, sizeof paper, "%.0f %%", 100.0 * r.paper_rate);
-    }
-    std::snprintf(line, sizeof line,
-                  "%-5s %-11s %6lld %6.1f%% [%5.1f, %5.1f] %8.1f %10s %7s %5d %5d %5d %7.2f\n",
-                  r.task.c_str(), r.policy.c_str(), static_cast<long long>(r.summary.n),
-                  100.0 * r.summary.rate, 100.0 * r.summary.ci95.lo, 100.0 * r.summary.ci95.hi,
-                  r.summary.mean_steps, p, paper, r.lost, r.out, r.timeouts, r.mean_passes);
-    out += line;
-  }
-  return out;
+report::Row ResultRow(const AttackBenchRow& r) {
+  using report::Format;
+  const bool greedy = r.policy == "greedy";
+  const double pct = 100.0;
+  report::Row row;
+  row.Text("task", r.task, {"task", 5})
+      .Text("policy", r.policy, {"policy", 11})
+      .Int("n", r.summary.n, {"n", 6})
+      .Int("successes", r.summary.successes)
+      .Real("rate", r.summary.rate, "%g")
+      .Shown(Format("%6.1f", pct * r.summary.rate) + "%", {"scored", 7})
+      .Interval("ci95", r.summary.ci95.lo, r.summary.ci95.hi, "%g")
+      .Shown("[" + Format("%5.1f", pct * r.summary.ci95.lo) + ", " +
+                 Format("%5.1f", pct * r.summary.ci95.hi) + "]",
+             {"95% CI", 14, 17})
+      .Real("mean_cycles", r.summary.mean_steps, "%.1f", {"cycles", 8})
+      .OptionalReal("p_mcnemar", greedy ? std::nullopt : std::optional<double>(r.p_mcnemar), "%.2g",
+                    {"p McNemar", 10})
+      .Int("only_policy", r.only_policy)
+      .Int("only_greedy", r.only_greedy)
+      .OptionalReal("paper_rate",
+                    r.paper_rate < 0.0 ? std::nullopt : std::optional<double>(r.paper_rate), "%g")
+      .Shown(r.paper_rate < 0.0 ? "-" : Format("%.0f", pct * r.paper_rate) + " %", {"paper", 7})
+      .Int("lost", r.lost, {"lost", 5})
+      .Int("out", r.out, {"out", 5})
+      .Int("timeouts", r.timeouts, {"time", 5})
+      .Real("mean_passes", r.mean_passes, "%.2f", {"passes", 7})
+      .Text("nets", r.source)
+      .Real("seconds", r.seconds, "%g");
+  return row;
 }
 
 }  // namespace stormer::tactics

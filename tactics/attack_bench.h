@@ -15,10 +15,10 @@
 #pragma once
 
 #include <cstdint>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "libreport/result_row.h"
 #include "librl/eval.h"
 #include "tactics/attack_env.h"
 #include "tactics/attack_eval.h"
@@ -58,10 +58,11 @@ struct AttackBenchRow {
 std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& settings,
                                                std::vector<std::string>* notes);
 
-/// {"task", "policy", "n", "successes", "rate", "ci95", "mean_cycles", "p_mcnemar", ...}.
-nlohmann::ordered_json AttackBenchRowJson(const AttackBenchRow& row);
-
-/// The rows as an aligned text table.
-std::string AttackBenchTable(const std::vector<AttackBenchRow>& rows);
+/// The row as a result row (libreport): JSON {"task", "policy", "n", "successes", "rate",
+/// "ci95", "mean_cycles", "p_mcnemar", "only_policy", "only_greedy", "paper_rate", "lost", "out",
+/// "timeouts", "mean_passes", "nets", "seconds"} (exact values; p_mcnemar null for greedy,
+/// paper_rate null without a figure); table columns task, policy, n, scored (%), 95% CI (%),
+/// cycles, p McNemar, paper, lost, out, time, passes.
+report::Row ResultRow(const AttackBenchRow& row);
 
 }  // namespace stormer::tactics

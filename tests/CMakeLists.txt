@@ -16,6 +16,7 @@ function(stormer_test_dir name dir)
 endfunction()
 
 stormer_test_dir(libio_tests libio stormer_io)
+stormer_test_dir(libreport_tests libreport stormer_report)
 stormer_test_dir(libsim_tests libsim stormer_sim)
 stormer_test_dir(libsim_trace_tests libsim/trace stormer_trace)
 stormer_test_dir(libsim_bench_tests libsim/bench stormer_sim_bench)

@@ -2,4 +2,4 @@
 file(GLOB STORMER_SIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(stormer_sim_bench STATIC ${STORMER_SIM_BENCH_SOURCES})
 target_include_directories(stormer_sim_bench PUBLIC ${STORMER_ROOT})
-target_link_libraries(stormer_sim_bench PUBLIC stormer_sim OpenMP::OpenMP_CXX)
+target_link_libraries(stormer_sim_bench PUBLIC stormer_sim stormer_report OpenMP::OpenMP_CXX)

@@ -1,119 +1,54 @@
 // Skill benchmark rows; see skill_bench.h.
 #include "skills/common/skill_bench.h"
 
-#include <cmath>
-#include <cstdio>
+#include "skills/common/skill_def.h"
 
 namespace stormer::skills {
 
-nlohmann::ordered_json Ci95Json(const rl::Interval& ci) {
-  return {std::floor(ci.lo * 1000.0) / 1000.0, std::ceil(ci.hi * 1000.0) / 1000.0};
+using report::Column;
+
+report::Row ResultRow(const SkillBenchRow& r) {
+  report::Row row;
+  row.Text("task", r.task, {"task", 16, -1, true, 0})
+      .Text("policy", r.policy, {"policy", 9, -1, true, 2})
+      .Text("preset", r.preset, {"preset", 8, -1, true, 1})
+      .Int("n", r.summary.n, {"n", 6, -1, false, 3})
+      .Int("successes", r.summary.successes, {"successes", 9, -1, false, 4})
+      .Real("rate", r.summary.rate, "%.3f", {"rate", 7, -1, false, 5})
+      .Interval("ci95", r.summary.ci95.lo, r.summary.ci95.hi, "%.3f",
+                {"Wilson 95% CI", 17, -1, false, 6})
+      .Real("mean_cycles", r.summary.mean_steps, "%.2f", {"mean cycles", 11, -1, false, 7});
+  for (const auto& [key, value] : r.extras) row.Real(key, value, "%.3f", {key, 14, -1, false, 9});
+  row.OptionalReal("p_mcnemar", r.p_mcnemar, "%.3g", {"p McNemar", 10, -1, false, 8},
+                   /*omit_if_absent=*/true);
+  return row;
 }
 
-nlohmann::ordered_json SkillBenchRowJson(const SkillBenchRow& row) {
-  nlohmann::ordered_json j;
-  j["task"] = row.task;
-  j["policy"] = row.policy;
-  j["preset"] = row.preset;
-  j["n"] = row.summary.n;
-  j["successes"] = row.summary.successes;
-  j["rate"] = row.summary.rate;
-  j["ci95"] = Ci95Json(row.summary.ci95);
-  j["mean_cycles"] = std::round(row.summary.mean_steps * 100.0) / 100.0;
-  for (const auto& [key, value] : row.extras) j[key] = value;
-  if (row.p_mcnemar) j["p_mcnemar"] = *row.p_mcnemar;
-  return j;
+report::Row ResultRow(const TrainBenchRow& r) {
+  report::Row row;
+  row.Text("task", r.task, {"task", 24})
+      .Text("preset", r.preset, {"preset", 8})
+      .Int("threads", r.threads, {"threads", 7})
+      .Real("target", r.target, "%g")
+      .Bool("reached", r.reached, {"reached", 7})
+      .Int("cycles", r.cycles, {"cycles", 7})
+      .Int("updates", r.updates, {"updates", 9})
+      .Real("seconds", r.seconds, "%.2f", {"seconds", 9})
+      .Real("rate", r.progress.rate, "%.3f", {"rate", 7})
+      .Interval("ci95", r.progress.ci95.lo, r.progress.ci95.hi, "%.3f", {"Wilson 95% CI", 17})
+      .Int("n", r.progress.n);
+  return row;
 }
 
-std::string SkillBenchTable(const std::vector<SkillBenchRow>& rows) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, "%-16s %-8s %-9s %6s %9s %7s %17s %11s %10s", "task", "preset",
-                "policy", "n", "successes", "rate", "Wilson 95% CI", "mean cycles", "p McNemar");
-  std::string out = buf;
-  if (!rows.empty()) {
-    for (const auto& [key, value] : rows.front().extras) {
-      std::snprintf(buf, sizeof buf, " %14s", key.c_str());
-      out += buf;
-    }
-  }
-  out += "\n";
-  for (const SkillBenchRow& r : rows) {
-    char ci[48], p[32];
-    std::snprintf(ci, sizeof ci, "[%.3f, %.3f]", r.summary.ci95.lo, r.summary.ci95.hi);
-    if (r.p_mcnemar) {
-      std::snprintf(p, sizeof p, "%.3g", *r.p_mcnemar);
-    } else {
-      std::snprintf(p, sizeof p, "-");
-    }
-    std::snprintf(buf, sizeof buf, "%-16s %-8s %-9s %6lld %9lld %7.3f %17s %11.2f %10s",
-                  r.task.c_str(), r.preset.c_str(), r.policy.c_str(),
-                  static_cast<long long>(r.summary.n), static_cast<long long>(r.summary.successes),
-                  r.summary.rate, ci, r.summary.mean_steps, p);
-    out += buf;
-    for (const auto& [key, value] : r.extras) {
-      std::snprintf(buf, sizeof buf, " %14.3f", value);
-      out += buf;
-    }
-    out += "\n";
-  }
-  return out;
-}
-
-nlohmann::ordered_json TrainBenchRowJson(const TrainBenchRow& row) {
-  nlohmann::ordered_json j;
-  j["task"] = row.task;
-  j["preset"] = row.preset;
-  j["threads"] = row.threads;
-  j["target"] = row.target;
-  j["reached"] = row.reached;
-  j["cycles"] = row.cycles;
-  j["updates"] = row.updates;
-  j["seconds"] = std::round(row.seconds * 100.0) / 100.0;
-  j["rate"] = row.progress.rate;
-  j["ci95"] = Ci95Json(row.progress.ci95);
-  j["n"] = row.progress.n;
-  return j;
-}
-
-std::string TrainBenchTable(const std::vector<TrainBenchRow>& rows) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%-24s %-8s %7s %7s %7s %9s %9s %7s %17s\n", "task", "preset",
-                "threads", "reached", "cycles", "updates", "seconds", "rate", "Wilson 95% CI");
-  std::string out = buf;
-  for (const TrainBenchRow& r : rows) {
-    char ci[48];
-    std::snprintf(ci, sizeof ci, "[%.3f, %.3f]", r.progress.ci95.lo, r.progress.ci95.hi);
-    std::snprintf(buf, sizeof buf, "%-24s %-8s %7d %7s %7d %9lld %9.2f %7.3f %17s\n",
-                  r.task.c_str(), r.preset.c_str(), r.threads, r.reached ? "yes" : "no", r.cycles,
-                  static_cast<long long>(r.updates), r.seconds, r.progress.rate, ci);
-    out += buf;
-  }
-  return out;
-}
-
-nlohmann::ordered_json DecideRowJson(const DecideRow& row) {
-  nlohmann::ordered_json j;
-  j["task"] = row.task;
-  j["preset"] = row.preset;
-  j["threads"] = row.threads;
-  j["decisions"] = row.decisions;
-  j["seconds"] = std::round(row.seconds * 1000.0) / 1000.0;
-  j["decisions_per_s"] = std::round(row.decisions_per_s);
-  return j;
-}
-
-std::string DecideTable(const std::vector<DecideRow>& rows) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%-24s %-8s %7s %10s %9s %14s\n", "task", "preset", "threads",
-                "decisions", "seconds", "decisions/s");
-  std::string out = buf;
-  for (const DecideRow& r : rows) {
-    std::snprintf(buf, sizeof buf, "%-24s %-8s %7d %10lld %9.3f %14.0f\n", r.task.c_str(),
-                  r.preset.c_str(), r.threads, static_cast<long long>(r.decisions), r.seconds,
-                  r.decisions_per_s);
-    out += buf;
-  }
-  return out;
+report::Row ResultRow(const DecideRow& r) {
+  report::Row row;
+  row.Text("task", r.task, {"task", 24})
+      .Text("preset", r.preset, {"preset", 8})
+      .Int("threads", r.threads, {"threads", 7})
+      .Int("decisions", r.decisions, {"decisions", 10})
+      .Real("seconds", r.seconds, "%.3f", {"seconds", 9})
+      .Real("decisions_per_s", r.decisions_per_s, "%.0f", {"decisions/s", 14});
+  return row;
 }
 
 DecideRow SumDecideRows(const std::string& task, const std::vector<DecideRow>& rows) {
@@ -126,6 +61,30 @@ DecideRow SumDecideRows(const std::string& task, const std::vector<DecideRow>& r
   }
   sum.decisions_per_s = sum.seconds > 0.0 ? sum.decisions / sum.seconds : 0.0;
   return sum;
+}
+
+TrainBenchRow TrainTotal(const std::vector<TrainBenchRow>& rows,
+                         const std::vector<const SkillDef*>& skills, const std::string& preset) {
+  TrainBenchRow total;
+  total.task = "train-all";
+  total.preset = preset;
+  total.reached = true;
+  total.progress.rate = 1.0;
+  for (const SkillDef* def : skills) {
+    const std::string prefix = "train-" + def->name;
+    const TrainBenchRow* last = nullptr;
+    for (const TrainBenchRow& r : rows) {
+      if (r.task.rfind(prefix, 0) == 0) last = &r;
+    }
+    if (last == nullptr) continue;
+    total.threads = last->threads;
+    total.reached = total.reached && last->reached;
+    total.cycles += last->cycles;
+    total.updates += last->updates;
+    total.seconds += last->seconds;
+    if (last->progress.rate < total.progress.rate) total.progress = last->progress;
+  }
+  return total;
 }
 
 }  // namespace stormer::skills

@@ -11,12 +11,12 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "libreport/result_row.h"
 #include "librl/eval.h"
 #include "librl/learning_curve.h"
 #include "librl/net_file.h"
@@ -43,16 +43,11 @@ struct SkillBenchReport {
   std::vector<std::string> notes;
 };
 
-/// A Wilson interval as a JSON pair [lo, hi], rounded outwards to 3 decimals so that it still
-/// contains the rate.
-nlohmann::ordered_json Ci95Json(const rl::Interval& ci);
-
-/// One row as JSON, keys in this order: task, policy, preset, n, successes, rate (exact), ci95,
-/// mean_cycles (2 decimals), the extras (exact), p_mcnemar (learned rows with a baseline).
-nlohmann::ordered_json SkillBenchRowJson(const SkillBenchRow& row);
-
-/// The rows as a plain-text table with a header line (columns for the extras of the first row).
-std::string SkillBenchTable(const std::vector<SkillBenchRow>& rows);
+/// One row as a result row (libreport: exact JSON, the table the only rounding). JSON keys in
+/// this order: task, policy, preset, n, successes, rate, ci95, mean_cycles, the extras,
+/// p_mcnemar (learned rows with a baseline); table columns task, preset, policy, n, successes,
+/// rate, Wilson 95% CI, mean cycles, p McNemar, the extras.
+report::Row ResultRow(const SkillBenchRow& row);
 
 /// Paired evaluation of a move: `learned` and `baseline` (either may be null) on the same starts.
 /// `secondary_column` (with `secondary`) adds the rate of successes passing the secondary test.
@@ -126,10 +121,7 @@ DecideRow MeasureDecisions(const M& mdp, MovePolicy<typename M::State>* policy,
 
 /// {"task": "decide-kick-2.5", "preset": "v19", "threads": 1, "decisions": ...,
 ///  "seconds": ..., "decisions_per_s": ...}
-nlohmann::ordered_json DecideRowJson(const DecideRow& row);
-
-/// The rows as a text table with a header line.
-std::string DecideTable(const std::vector<DecideRow>& rows);
+report::Row ResultRow(const DecideRow& row);
 
 /// One row named `task` for several (e.g. the kick's speed classes): their decisions over their
 /// total time. The preset is the first row's.
@@ -184,10 +176,15 @@ struct TrainBenchRow {
 
 /// {"task": "train-kick-2.5", "preset": "v19", "threads": 2, "target": 0.95, "reached": true,
 ///  "cycles": 1, "updates": 9876, "seconds": 1.52, "rate": 0.99, "ci95": [0.971, 0.997],
-///  "n": 300}
-nlohmann::ordered_json TrainBenchRowJson(const TrainBenchRow& row);
+///  "n": 300} (exact values) and its table columns.
+report::Row ResultRow(const TrainBenchRow& row);
 
-/// The rows as a text table with a header line.
-std::string TrainBenchTable(const std::vector<TrainBenchRow>& rows);
+struct SkillDef;
+
+/// The whole cost of learning every move in `skills`: each move's last row in `rows` (its total,
+/// or its only variant), summed: task "train-all", reached iff every move reached its target,
+/// cycles, updates and seconds added, the lowest progress-set rate.
+TrainBenchRow TrainTotal(const std::vector<TrainBenchRow>& rows,
+                         const std::vector<const SkillDef*>& skills, const std::string& preset);
 
 }  // namespace stormer::skills

@@ -54,7 +54,7 @@ TEST(AttackGoldenTest, BenchmarkRowsAreThoseRecordedBeforeTheGeneralisation) {
   const std::vector<AttackBenchRow> rows = RunAttackBenchmark(s, &notes);
   ASSERT_EQ(rows.size(), golden["rows"].size());
   for (size_t i = 0; i < rows.size(); ++i) {
-    nlohmann::json row = nlohmann::json::parse(AttackBenchRowJson(rows[i]).dump());
+    nlohmann::json row = nlohmann::json::parse(report::RowJson(ResultRow(rows[i])).dump());
     row.erase("seconds");
     row["nets"] = std::filesystem::path(row["nets"].get<std::string>()).filename().string();
     EXPECT_EQ(row, golden["rows"][i]) << "row " << i << ": " << row.dump();

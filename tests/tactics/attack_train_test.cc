@@ -315,7 +315,7 @@ TEST(AttackBench, RowsArePairedAndIdenticalForAnyThreadCount) {
   ASSERT_EQ(one.size(), 1u);  // greedy only: no tactic nets in that directory
   EXPECT_EQ(one[0].policy, "greedy");
   EXPECT_EQ(one[0].summary, two[0].summary);
-  const nlohmann::ordered_json j = AttackBenchRowJson(one[0]);
+  const nlohmann::ordered_json j = report::RowJson(ResultRow(one[0]));
   for (const char* key : {"task", "policy", "n", "successes", "rate", "ci95", "mean_cycles",
                           "p_mcnemar", "paper_rate"}) {
     EXPECT_TRUE(j.contains(key)) << key;

@@ -262,7 +262,7 @@ TEST_F(KickDefTest, BenchmarkPairsLearnedAndBaselineWithMcNemar) {
   EXPECT_EQ(report.rows[1].policy, "baseline");
   EXPECT_TRUE(report.rows[0].p_mcnemar.has_value());
   EXPECT_FALSE(report.rows[1].p_mcnemar.has_value());
-  const std::string json = SkillBenchRowJson(report.rows[0]).dump();
+  const std::string json = report::RowJson(ResultRow(report.rows[0])).dump();
   EXPECT_EQ(json.rfind("{\"task\":\"kick-1.0\",\"policy\":\"learned\",\"preset\":\"v19\",\"n\":20,"
                        "\"successes\":",
                        0),
@@ -329,7 +329,7 @@ TEST_F(KickDefTest, DecideRowsTimeTheShippedNets) {
   EXPECT_EQ(rows[0].threads, 1);
   EXPECT_GT(rows[0].decisions, 0);
   EXPECT_GT(rows[0].decisions_per_s, 0.0);
-  EXPECT_EQ(DecideRowJson(rows[0]).dump().rfind("{\"task\":\"decide-kick-2.5\",\"preset\":", 0),
+  EXPECT_EQ(report::RowJson(ResultRow(rows[0])).dump().rfind("{\"task\":\"decide-kick-2.5\",\"preset\":", 0),
             0u);
   // No net: nothing to time (a note with allow_missing).
   s.nets_dir = dir_.string();
@@ -355,7 +355,7 @@ TEST_F(KickDefTest, TrainBenchmarkIsThreadIndependentAndCleansUp) {
   EXPECT_EQ(one[0].updates, two[0].updates);
   EXPECT_EQ(one[0].progress, two[0].progress);
   EXPECT_TRUE(one[0].reached);
-  const std::string json = TrainBenchRowJson(one[0]).dump();
+  const std::string json = report::RowJson(ResultRow(one[0])).dump();
   EXPECT_EQ(json.rfind("{\"task\":\"train-kick-1.0\",\"preset\":\"v19\",\"threads\":1,", 0), 0u)
       << json;
   s.scratch_dir = (dir_ / "scratch").string();
