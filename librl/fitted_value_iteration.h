@@ -31,6 +31,7 @@
 #include "librl/checkpoint.h"
 #include "librl/fit.h"
 #include "librl/lookahead.h"
+#include "librl/loop_errors.h"
 #include "librl/mdp.h"
 #include "librl/net.h"
 #include "librl/optimizer.h"
@@ -110,31 +111,16 @@ class FittedValueIteration {
     std::vector<int64_t> calls(static_cast<size_t>(threads), 0);
     const double step_cost = mdp_->StepCost();
     const double horizon = static_cast<double>(loop + 1) * step_cost;
+    LoopErrors errors;  // rethrown after the region (an exception may not leave it)
 #pragma omp parallel for schedule(dynamic, 16) if (threads > 1)
     for (int i = 0; i < n; ++i) {
-      const State& s = states[static_cast<size_t>(i)];
-      const Terminal terminal = mdp_->Classify(s);
-      terminal_of_[static_cast<size_t>(i)] = terminal;
-      if (terminal != Terminal::kNone && !settings_.include_terminal_states) continue;
-      net_of_[static_cast<size_t>(i)] = NetIndexOf(*mdp_, s);
-      mdp_->Features(s, features_.col(i).data());
-      if (terminal == Terminal::kSuccess) {
-        targets_[i] = kSuccessValue;
-      } else if (terminal == Terminal::kFailure) {
-        targets_[i] = kFailureValue;
-      } else {
-        const int t = omp_in_parallel() ? omp_get_thread_num() : 0;
-        Lookahead<M>& look = *lookaheads_[static_cast<size_t>(t)];
-        const int64_t before = look.model_calls();
-        look.Evaluate(
-            nets_, s,
-            DeriveSeed(settings_.seed, static_cast<uint64_t>(loop), static_cast<uint64_t>(i)));
-        calls[static_cast<size_t>(t)] += look.model_calls() - before;
-        double y = look.best_q();
-        if (settings_.horizon_cap) y = std::min(y, horizon);
-        targets_[i] = std::min(y, settings_.target_max);
+      try {
+        BackUpState(states, i, loop, horizon, &calls);
+      } catch (...) {
+        errors.Capture(i);
       }
     }
+    errors.Rethrow();
     for (int64_t c : calls) model_calls_ += c;
     // Per-net pattern sets in state order.
     FviLoopStats stats;
@@ -240,6 +226,33 @@ class FittedValueIteration {
   }
 
  private:
+  // One state's backup of a loop (features, net, target), the body of its parallel loop.
+  void BackUpState(const std::vector<State>& states, int i, int64_t loop, double horizon,
+                   std::vector<int64_t>* calls) {
+    const State& s = states[static_cast<size_t>(i)];
+    const Terminal terminal = mdp_->Classify(s);
+    terminal_of_[static_cast<size_t>(i)] = terminal;
+    if (terminal != Terminal::kNone && !settings_.include_terminal_states) return;
+    net_of_[static_cast<size_t>(i)] = NetIndexOf(*mdp_, s);
+    mdp_->Features(s, features_.col(i).data());
+    if (terminal == Terminal::kSuccess) {
+      targets_[i] = kSuccessValue;
+    } else if (terminal == Terminal::kFailure) {
+      targets_[i] = kFailureValue;
+    } else {
+      const int t = omp_in_parallel() ? omp_get_thread_num() : 0;
+      Lookahead<M>& look = *lookaheads_[static_cast<size_t>(t)];
+      const int64_t before = look.model_calls();
+      look.Evaluate(
+          nets_, s,
+          DeriveSeed(settings_.seed, static_cast<uint64_t>(loop), static_cast<uint64_t>(i)));
+      (*calls)[static_cast<size_t>(t)] += look.model_calls() - before;
+      double y = look.best_q();
+      if (settings_.horizon_cap) y = std::min(y, horizon);
+      targets_[i] = std::min(y, settings_.target_max);
+    }
+  }
+
   const std::vector<State>& StatesForLoop() {
     if (have_fixed_states_) return fixed_states_;
     const uint64_t round = settings_.resample_each_loop ? static_cast<uint64_t>(loop_ + 1) : 0;

@@ -40,6 +40,7 @@
 #include "librl/checkpoint.h"
 #include "librl/fit.h"
 #include "librl/lookahead.h"
+#include "librl/loop_errors.h"
 #include "librl/mdp.h"
 #include "librl/net.h"
 #include "librl/optimizer.h"
@@ -342,16 +343,24 @@ class Rtdp {
     const int threads = omp_in_parallel() ? 1 : std::max(1, omp_get_max_threads());
     EnsureWorkers(threads);
     records_.resize(static_cast<size_t>(trials));
+    LoopErrors errors;  // e.g. a start sampler that gives up: rethrown after the region
 #pragma omp parallel for schedule(dynamic, 1) if (threads > 1)
     for (int n = 0; n < trials; ++n) {
-      TrialRecord& record = records_[static_cast<size_t>(n)];
-      record.features.clear();
-      record.targets.clear();
-      record.nets.clear();
-      Worker* w = workers_[static_cast<size_t>(omp_in_parallel() ? omp_get_thread_num() : 0)].get();
-      RunTrial(DeriveSeed(settings_.seed, static_cast<uint64_t>(cycle_), static_cast<uint64_t>(n)),
-               /*online=*/false, w, &record);
+      try {
+        TrialRecord& record = records_[static_cast<size_t>(n)];
+        record.features.clear();
+        record.targets.clear();
+        record.nets.clear();
+        Worker* w =
+            workers_[static_cast<size_t>(omp_in_parallel() ? omp_get_thread_num() : 0)].get();
+        RunTrial(
+            DeriveSeed(settings_.seed, static_cast<uint64_t>(cycle_), static_cast<uint64_t>(n)),
+            /*online=*/false, w, &record);
+      } catch (...) {
+        errors.Capture(n);
+      }
     }
+    errors.Rethrow();
     // Gather in trial order.
     RtdpCycleStats stats;
     const int features = mdp_->NumFeatures();

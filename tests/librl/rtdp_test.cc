@@ -341,5 +341,36 @@ TEST(Rtdp, OptimisticPretrainingFitsTheStepCost) {
   ExpectIdenticalWeights(after, rtdp.nets());
 }
 
+// The corridor with a start sampler that gives up (as the moves' samplers do at hopeless
+// parameters): a throw inside the trials' parallel loop used to end the program (std::terminate);
+// it is rethrown after the loop, the same for any thread count.
+class GivingUpCorridor : public Corridor {
+ public:
+  State Reset(uint64_t seed) const {
+    throw std::runtime_error("no start state for seed " + std::to_string(seed % 1000));
+  }
+};
+
+TEST(Rtdp, AStartSamplerThatGivesUpIsRethrownFromAParallelCycle) {
+  const GivingUpCorridor mdp;
+  for (int threads : {1, 2, 3}) {
+    ScopedThreads scoped(threads);
+    RtdpSettings s;
+    s.update = RtdpUpdate::kCycleBatch;
+    s.trials_per_cycle = 8;
+    Rtdp<GivingUpCorridor> rtdp(&mdp, mdp.MakeNets(1), s);
+    std::string first;
+    try {
+      rtdp.RunCycle();
+      ADD_FAILURE() << "no error with " << threads << " threads";
+    } catch (const std::runtime_error& e) {
+      first = e.what();
+    }
+    // The error of the lowest trial, whatever the threads.
+    const uint64_t seed0 = DeriveSeed(s.seed, 0, 0);
+    EXPECT_EQ(first, "no start state for seed " + std::to_string(seed0 % 1000)) << threads;
+  }
+}
+
 }  // namespace
 }  // namespace stormer::rl
