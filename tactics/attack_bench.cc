@@ -24,6 +24,7 @@ namespace {
 struct Candidate {
   std::string policy;
   std::string source;
+  const AttackBaselineDef* baseline = nullptr;
   std::shared_ptr<AttackNets> q;
   std::shared_ptr<PpqNets> ppq;
   std::shared_ptr<AttackFeatureMap> map;
@@ -42,7 +43,8 @@ PolicyFactory FactoryOf(const AttackEnv& env, const Candidate& c) {
     return EachAttacker(na,
                         [&env, c](int) { return std::make_unique<PpqPolicy>(env, c.ppq.get()); });
   }
-  return EachAttacker(na, [&env](int) { return std::make_unique<GreedyPolicy>(env); });
+  const AttackBaselineDef* b = c.baseline;
+  return EachAttacker(na, [&env, b](int) { return b->make(env); });
 }
 
 // The name of the i-th logged episode of a policy.
@@ -58,7 +60,8 @@ io::OutputClaim ClaimLogs(const AttackBenchSettings& s) {
   std::filesystem::create_directories(s.rcg_dir, ec);
   if (ec) throw io::FileError(s.rcg_dir, "cannot make the --rcg-dir folder: " + ec.message());
   io::RunFolder logs{"--rcg-dir", s.rcg_dir, {}};
-  std::vector<std::string> policies = {"greedy", "ppq", "learned"};
+  std::vector<std::string> policies = {"ppq", "learned"};
+  for (const AttackBaselineDef& b : AttackBaselines()) policies.push_back(b.name);
   for (const AttackLearnerDef& d : AttackLearners()) policies.push_back(d.name);
   for (const std::string& task : s.tasks) {
     for (const std::string& policy : policies) {
@@ -128,12 +131,21 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
     const AttackEnv env = MakeAttackEnv(task, s.preset, s.nets_dir);
     auto map = std::make_shared<AttackFeatureMap>(env.params, env.settings, env.rules);
     std::vector<Candidate> candidates;
-    candidates.push_back({"greedy", "", nullptr, nullptr, nullptr});
+    for (const AttackBaselineDef& b : AttackBaselines()) {
+      Candidate c;
+      c.policy = b.name;
+      c.baseline = &b;
+      candidates.push_back(std::move(c));
+    }
     // PPQ.
     {
       const std::string path = ShippedPpqNetPath(tactic_dir, task, s.preset);
       if (std::filesystem::exists(path) || !s.allow_missing) {
-        Candidate c{"ppq", path, nullptr, std::make_shared<PpqNets>(LoadPpqNets(path, env)), map};
+        Candidate c;
+        c.policy = "ppq";
+        c.source = path;
+        c.ppq = std::make_shared<PpqNets>(LoadPpqNets(path, env));
+        c.map = map;
         candidates.push_back(std::move(c));
       } else {
         notes->push_back("skipped ppq for " + task + ": no " + path);

@@ -4,7 +4,8 @@
 // n and its Wilson 95 % interval, mean cycles to a goal, the exact McNemar p-value of the policy
 // against greedy (paired by episode), and the paper's figure beside ours.
 //
-// Policies (rows, in this order): greedy (METHODS.md §3.6); ppq (§6, the shipped success nets
+// Policies (rows, in this order): the hand-coded baselines of AttackBaselines() (greedy, METHODS.md
+// §3.6; script: pass at once, then shoot); ppq (§6, the shipped success nets
 // data/nets/ppq-<task>-<preset>.net); learned, the best shipped learner; then one row per learner
 // (iql, optimistic, nfq: data/nets/tactic-<task>-<learner>-<preset>.net). "learned" is chosen by
 // the progress-set rate recorded in the net files (held-out set 0), never by the benchmark set,

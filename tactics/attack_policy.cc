@@ -39,4 +39,22 @@ int GreedyPolicy::Choose(const AttackDecision& d, rl::Rng*) {
   return moves_.Id(MoveKind::kDribble, DirectionTowardsGoal({v[self], v[self + 1]}));
 }
 
+ScriptPolicy::ScriptPolicy(const AttackEnv& env) : moves_(env.moves), layout_(env.settings) {}
+
+int ScriptPolicy::Choose(const AttackDecision& d, rl::Rng*) {
+  if (!d.obs->has_ball) return ReachesBallFirst(*d.obs, layout_) ? kIntercept : kWait;
+  if (d.previous_move < 0) return moves_.Id(MoveKind::kPass, 0);
+  return moves_.Id(MoveKind::kShoot, 1);
+}
+
+const std::vector<AttackBaselineDef>& AttackBaselines() {
+  static const std::vector<AttackBaselineDef> baselines = {
+      {"greedy", "METHODS §3.6: intercept if first, else wait; shoot within 18 m, else dribble",
+       [](const AttackEnv& env) { return std::make_unique<GreedyPolicy>(env); }},
+      {"script", "pass at once, then whoever has the ball shoots at the goal centre",
+       [](const AttackEnv& env) { return std::make_unique<ScriptPolicy>(env); }},
+  };
+  return baselines;
+}
+
 }  // namespace stormer::tactics

@@ -5,6 +5,7 @@
 // attacker sees the other's choice). Policies are not thread-safe: one per thread and attacker.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -54,6 +55,29 @@ class GreedyPolicy : public AttackPolicy {
   ObsLayout layout_;
   double shoot_distance_;
 };
+
+/// The script baseline, what a newcomer writes first: the attacker that has the ball at its
+/// first decision passes to its nearest teammate at once; from then on whoever has the ball
+/// shoots at the goal centre; without the ball, the attacker that reaches it first intercepts
+/// (ReachesBallFirst) and the others wait.
+class ScriptPolicy : public AttackPolicy {
+ public:
+  explicit ScriptPolicy(const AttackEnv& env);
+  int Choose(const AttackDecision& decision, rl::Rng* rng) override;
+
+ private:
+  MoveSet moves_;
+  ObsLayout layout_;
+};
+
+/// A hand-coded baseline's entry in the table the benchmark plays (in this order).
+struct AttackBaselineDef {
+  std::string name;     // the benchmark row, e.g. "greedy"
+  std::string summary;  // one line
+  std::function<std::unique_ptr<AttackPolicy>(const AttackEnv&)> make;
+};
+/// The hand-coded baselines: greedy, script.
+const std::vector<AttackBaselineDef>& AttackBaselines();
 
 /// The learned policy: greedy (epsilon = 0) or epsilon-greedy over one attacker's Q nets, with
 /// the coordination tie-break (keep the previous move when its Q is within `tolerance` of the

@@ -52,12 +52,20 @@ TEST(AttackGoldenTest, BenchmarkRowsAreThoseRecordedBeforeTheGeneralisation) {
   s.rcg_dir = "";
   std::vector<std::string> notes;
   const std::vector<AttackBenchRow> rows = RunAttackBenchmark(s, &notes);
-  ASSERT_EQ(rows.size(), golden["rows"].size());
-  for (size_t i = 0; i < rows.size(); ++i) {
-    nlohmann::json row = nlohmann::json::parse(report::RowJson(ResultRow(rows[i])).dump());
+  // Every golden row, in its order among the rows (rows of policies added since may come
+  // between them).
+  size_t next = 0;
+  for (const nlohmann::json& want : golden["rows"]) {
+    while (next < rows.size() &&
+           !(rows[next].task == want["task"] && rows[next].policy == want["policy"])) {
+      ++next;
+    }
+    ASSERT_LT(next, rows.size()) << "no row " << want.dump();
+    nlohmann::json row = nlohmann::json::parse(report::RowJson(ResultRow(rows[next])).dump());
     row.erase("seconds");
     row["nets"] = std::filesystem::path(row["nets"].get<std::string>()).filename().string();
-    EXPECT_EQ(row, golden["rows"][i]) << "row " << i << ": " << row.dump();
+    EXPECT_EQ(row, want) << row.dump();
+    ++next;
   }
 }
 

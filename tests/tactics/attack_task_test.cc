@@ -243,9 +243,9 @@ TEST(Defender, TurnsTowardsTheBallThenRuns) {
 }
 
 // A policy that plays a fixed script of moves (observation frame), then waits / holds.
-class ScriptPolicy : public AttackPolicy {
+class MovesScript : public AttackPolicy {
  public:
-  explicit ScriptPolicy(std::vector<int> script) : script_(std::move(script)) {}
+  explicit MovesScript(std::vector<int> script) : script_(std::move(script)) {}
   int Choose(const AttackDecision& d, rl::Rng*) override {
     decisions.push_back(d.world->cycle);
     if (next_ < script_.size() && MoveSet::IsBallMove(script_[next_]) == d.obs->has_ball) {
@@ -267,8 +267,8 @@ TEST(AttackEpisode, APassReceptionEndsBothMovesAtOnce) {
   // A1 at (30, 5) with the ball, A2 at (30, -5), the defender far away behind them.
   sim::WorldState w = Scene(p, {30, 5}, {30, -5}, {{0.0, 30.0}}, {30.6, 5.0});
   w.players[0].body = -sim::kPi / 2;  // facing the teammate
-  ScriptPolicy passer({kPass});
-  ScriptPolicy receiver({kIntercept});
+  MovesScript passer({kPass});
+  MovesScript receiver({kIntercept});
   int reception = -1;
   EpisodeHooks hooks;
   hooks.on_cycle = [&](const sim::WorldState& s) {
@@ -282,7 +282,7 @@ TEST(AttackEpisode, APassReceptionEndsBothMovesAtOnce) {
   ASSERT_GT(reception, 0) << "the pass never arrived";
   EXPECT_EQ(r.passes, 1);
   // Both decide in the reception cycle.
-  auto decided_at = [](const ScriptPolicy& s, int cycle) {
+  auto decided_at = [](const MovesScript& s, int cycle) {
     for (int c : s.decisions) {
       if (c == cycle) return true;
     }
@@ -409,6 +409,38 @@ TEST(AttackTaskTest, StartSamplerGivesUpOnSettingsNoPlacementMeets) {
         "attack start sampler: no start state in 100000 draws (every player inside the "
         "pitch, every attacker but A1 in the attacking half, players at least min_separation = 2 m "
         "apart and defenders at least def_ball_min_dist = 10 m from the ball)");
+  }
+}
+
+// The script baseline: the first with-ball decision (A1's, at the start) is the pass to the
+// nearest teammate, every later with-ball decision the shot at the goal centre, in every task.
+TEST(ScriptBaseline, PassesAtOnceThenShootsAtTheCentre) {
+  for (const char* name : {"2v1", "3v2"}) {
+    const AttackEnv env = MakeAttackEnv(name, "v19", "");
+    std::unique_ptr<AttackSkills> skills = env.MakeSkills();
+    const AttackPolicies script = EachAttacker(
+        env.num_attackers(), [&env](int) { return std::make_unique<ScriptPolicy>(env); })();
+    int with_ball = 0;
+    for (int i = 0; i < 20; ++i) {
+      std::vector<std::string> moves;
+      EpisodeHooks hooks;
+      hooks.on_decision = [&](const sim::WorldState& w, int attacker, int move) {
+        if (MoveSet::IsBallMove(move))
+          moves.push_back(std::to_string(w.cycle) + ":" + std::to_string(attacker) + ":" +
+                          env.moves.Name(move));
+      };
+      EpisodeOptions options;
+      options.hooks = &hooks;
+      RunAttackEpisode(env, skills.get(), HeldOutAttackStart(env, 3, i), PolicyPointers(script),
+                       options);
+      ASSERT_FALSE(moves.empty());
+      EXPECT_EQ(moves[0], std::string("0:0:") + env.moves.Name(kPass)) << name << " " << i;
+      for (size_t k = 1; k < moves.size(); ++k) {
+        EXPECT_NE(moves[k].find(":shoot-middle"), std::string::npos) << moves[k];
+      }
+      with_ball += static_cast<int>(moves.size());
+    }
+    EXPECT_GT(with_ball, 20) << name;  // receivers got the ball and shot
   }
 }
 

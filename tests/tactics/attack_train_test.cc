@@ -312,9 +312,14 @@ TEST(AttackBench, RowsArePairedAndIdenticalForAnyThreadCount) {
   const std::vector<AttackBenchRow> one = RunAttackBenchmark(s, &notes);
   s.threads = 2;
   const std::vector<AttackBenchRow> two = RunAttackBenchmark(s, &notes);
-  ASSERT_EQ(one.size(), 1u);  // greedy only: no tactic nets in that directory
+  ASSERT_EQ(one.size(), 2u);  // the baselines only: no tactic nets in that directory
   EXPECT_EQ(one[0].policy, "greedy");
+  EXPECT_EQ(one[1].policy, "script");
   EXPECT_EQ(one[0].summary, two[0].summary);
+  EXPECT_EQ(one[1].summary, two[1].summary);
+  // The script is paired against greedy like every other row.
+  EXPECT_EQ(one[1].only_policy + one[0].summary.successes - one[1].only_greedy,
+            one[1].summary.successes);
   const nlohmann::ordered_json j = report::RowJson(ResultRow(one[0]));
   for (const char* key : {"task", "policy", "n", "successes", "rate", "ci95", "mean_cycles",
                           "p_mcnemar", "paper_rate"}) {
