@@ -1,8 +1,9 @@
 // benchmark: prints measured figures.
-// - With no task flag, or `--tactics`: the main job (tactics/attack_bench.h): for 2v1 and 2v2,
-//   greedy, PPQ and the learned policies (shipped nets) on the same held-out episodes
-//   (--test-set, default 1): scoring rate, n, Wilson 95 % interval, mean cycles, McNemar p
-//   against greedy, the paper's figures; a few episodes per policy as .rcg logs (--rcg-dir).
+// - With no task flag, or `--tactics`: the main job (tactics/attack_bench.h): for each task of
+//   --tasks (default 2v1,2v2; any of the task table), the baselines (greedy, script), PPQ and
+//   the learned policies (shipped nets) on the same held-out episodes (--test-set, default 1):
+//   scoring rate, n, Wilson 95 % interval, mean cycles, McNemar p against greedy, the paper's
+//   figures; a few episodes per policy as .rcg logs (only with --rcg-dir).
 // - `--sim` times the simulator (cycles per second for one player and the ball, a noisy 2v2
 //   world on one thread, and a batch of 2v2 worlds on all cores) and the learned kick,
 //   intercept and dribble decisions per second on one core (rows decide-kick, ...).

@@ -180,7 +180,8 @@ AttackTrainSettings ResolveAttackTrainSettings(const AttackTrainSettings& in) {
     throw rl::SettingError("learner: one of " + AttackLearnerNames());
   }
   // Every knob given must be one of this learner's, with a value it takes.
-  for (const auto& [key, value] : s.knobs.values) {
+  const rl::Metadata given = s.knobs.values;
+  for (const auto& [key, value] : given) {
     const rl::Setting<LearnerKnobs>* own = KnobOf(s.learner, key);
     if (own == nullptr) {
       throw rl::SettingError(key + " is not a setting of learner " + def->name);
