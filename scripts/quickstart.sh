@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets up (Debian packages), builds Release into build/, then runs the main job: the benchmark
-# of the 2v1 / 2v2 attack (greedy, PPQ and the learned policies on the nets shipped in
+# of the 2v1 / 2v2 attack (greedy, script, PPQ and the learned policies on the nets shipped in
 # data/nets/, paired held-out episodes, Wilson intervals, McNemar p against greedy, the paper's
 # figures), which also writes a few episodes per policy as .rcg logs to build/rcg/, and a short
 # demo episode written as a .rcg game log (build/demo.rcg).
