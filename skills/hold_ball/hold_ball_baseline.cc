@@ -27,8 +27,11 @@ double HoldBallScore(const HoldBallMdp& mdp, const HoldBallState& s, double own_
 
 double BaselineHoldBallPolicy::StateScore(const HoldBallState& s) const {
   if (s.terminal == rl::Terminal::kFailure) return -kInf;
-  if (s.terminal == rl::Terminal::kSuccess) return kInf;
-  return HoldBallScore(*mdp_, s, settings_.own_margin);
+  // The noise's price: the chance that the noisy step from here loses the ball after all (a
+  // model success at t_max carries it too).
+  const double risk = settings_.risk_weight > 0.0 ? settings_.risk_weight * s.failure_risk : 0.0;
+  if (s.terminal == rl::Terminal::kSuccess) return risk > 0.0 ? 1e6 - risk : kInf;
+  return HoldBallScore(*mdp_, s, settings_.own_margin) - risk;
 }
 
 sim::Command BaselineHoldBallPolicy::Act(const HoldBallState& s) {

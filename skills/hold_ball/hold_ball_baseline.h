@@ -25,6 +25,11 @@ namespace stormer::skills {
 struct HoldBallBaselineSettings {
   int candidates = 8;        // first commands whose second step is searched
   double own_margin = 0.15;  // keep the ball this far inside one's own kickable radius, m
+  // The price of the noise, m per unit of failure probability: a step's value is its score minus
+  // risk_weight times the MDP's failure risk of the model successor (the probability that the
+  // noisy step loses the ball; 1 on a failure). 0: the noise-blind search. 30 was chosen on
+  // held-out set 2 (v19, 1000 starts: 0: 568 held, 1: 733, 3: 742, 10: 743, 30 and 100: 745).
+  double risk_weight = 30.0;
 };
 
 /// The score of a non-terminal state (see the file comment).
