@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "librl/net_file.h"
 #include "libsim/params.h"
 #include "tactics/attack_task.h"
 #include "tactics/moves.h"
@@ -41,6 +42,12 @@ AttackEnv MakeAttackEnv(const std::string& task, const std::string& preset,
 /// The same for a task's settings given in full (e.g. tests on other start states).
 AttackEnv MakeAttackEnv(const AttackSettings& settings, const sim::Params& params,
                         const std::string& preset = "v19", const std::string& nets_dir = "");
+
+/// Checks that a net file read from `path` is of `kind` ("tactic", "ppq": its "kind" metadata),
+/// for this environment's task, physics (params hash) and attack settings; throws rl::FileError
+/// naming the file and what differs.
+void CheckAttackNetFile(const rl::NetFile& file, const std::string& path, const AttackEnv& env,
+                        const std::string& kind);
 
 /// "tactic-<task>-<learner>-<preset label>.net" in dir ("" = DataDir()/nets): the shipped nets of a
 /// learner that the benchmark plays.

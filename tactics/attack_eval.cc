@@ -69,9 +69,11 @@ AttackEvalResult EvaluateAttack(const AttackEnv& env, const PolicyFactory& facto
   {
     std::unique_ptr<AttackSkills> skills;
     AttackPolicies policies;
+    std::vector<AttackPolicy*> pointers;
     try {
       skills = env.MakeSkills();
       policies = factory();
+      pointers = PolicyPointers(policies);
     } catch (...) {
 #pragma omp critical(stormer_attack_eval_error)
       if (!error) error = std::current_exception();
@@ -80,9 +82,8 @@ AttackEvalResult EvaluateAttack(const AttackEnv& env, const PolicyFactory& facto
     for (int i = 0; i < eval.episodes; ++i) {
       if (!skills) continue;
       try {
-        const AttackEpisodeResult r =
-            RunAttackEpisode(env, skills.get(), HeldOutAttackStart(env, eval.set, eval.first + i),
-                             PolicyPointers(policies));
+        const AttackEpisodeResult r = RunAttackEpisode(
+            env, skills.get(), HeldOutAttackStart(env, eval.set, eval.first + i), pointers);
         out.episodes[i] = Record(r);
       } catch (...) {
 #pragma omp critical(stormer_attack_eval_error)

@@ -13,6 +13,7 @@
 #include "libio/files.h"
 #include "librl/binary_io.h"
 #include "librl/checkpoint.h"
+#include "librl/loop_errors.h"
 #include "librl/rng.h"
 #include "librl/text.h"
 #include "librl/training_run.h"
@@ -249,7 +250,7 @@ class AttackTrainer {
       const int64_t end = std::min(episodes_done_ + s_.batch, cycle_end);
       const int n = static_cast<int>(end - episodes_done_);
       round.assign(static_cast<size_t>(n), AttackEpisodeResult{});
-      std::exception_ptr error;
+      rl::LoopErrors errors;  // an exception may not leave the parallel region
       const int64_t first = episodes_done_;
 #pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
       for (int k = 0; k < n; ++k) {
@@ -268,11 +269,10 @@ class AttackTrainer {
           round[k] = RunAttackEpisode(env_, skills_[omp_get_thread_num()].get(),
                                       TrainingAttackStart(env_, s_.seed, e), pointers, options);
         } catch (...) {
-#pragma omp critical(stormer_attack_train_error)
-          if (!error) error = std::current_exception();
+          errors.Capture(k);
         }
       }
-      if (error) std::rethrow_exception(error);
+      errors.Rethrow();
       // Learn from the round, in episode order.
       for (const AttackEpisodeResult& ep : round) {
         point_goals_ += ep.outcome == AttackOutcome::kGoal ? 1 : 0;

@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "skills/common/skill_nets.h"
-#include "skills/kick/kick_def.h"
 
 namespace stormer::tactics {
 namespace {
@@ -130,6 +129,7 @@ MoveSet::MoveSet(int num_attackers) : num_attackers_(num_attackers) {
                                 std::to_string(kMaxAttackers));
   }
   auto add = [this](MoveKind kind, int count) {
+    first_[static_cast<size_t>(kind)] = size();
     for (int i = 0; i < count; ++i) specs_.push_back({kind, i});
   };
   add(MoveKind::kIntercept, 1);
@@ -142,10 +142,7 @@ MoveSet::MoveSet(int num_attackers) : num_attackers_(num_attackers) {
 }
 
 int MoveSet::Id(MoveKind kind, int index) const {
-  for (int id = 0; id < size(); ++id) {
-    if (specs_[static_cast<size_t>(id)].kind == kind) return id + index;
-  }
-  return -1;
+  return first_[static_cast<size_t>(kind)] + index;
 }
 
 std::string MoveSet::Name(int id) const {
@@ -191,17 +188,7 @@ std::shared_ptr<const AttackSkillNets> AttackSkillNets::Load(const sim::Params& 
                                                              const std::string& nets_dir) {
   const std::string label = skills::PresetLabel(preset);
   auto n = std::make_shared<AttackSkillNets>();
-  for (int c = 0; c < skills::kNumKickSpeedClasses; ++c) {
-    n->kick_encodings[c] = skills::KickEncoding::kK5;
-    if (!skills::KickClassFeasible(params, c)) continue;
-    const std::string task = skills::KickTaskName(c);
-    const std::string path = skills::SkillNetPath(nets_dir, task, label);
-    rl::NetFile file = skills::LoadSkillNetFile(path, params, task);
-    n->kick_encodings[c] = skills::KickNetEncoding(file, path);
-    skills::CheckSkillNets(
-        file, skills::KickMdp(params, skills::KickClassMdpSettings(c, n->kick_encodings[c])), path);
-    n->kick[c] = std::move(file.nets);
-  }
+  n->kick = skills::KickSkill::LoadNets(params, label, nets_dir);
   auto load = [&](const std::string& task, const auto& mdp) {
     const std::string path = skills::SkillNetPath(nets_dir, task, label);
     rl::NetFile file = skills::LoadSkillNetFile(path, params, task);
@@ -218,7 +205,7 @@ std::shared_ptr<const AttackSkillNets> AttackSkillNets::Load(const sim::Params& 
 std::unique_ptr<AttackSkills> AttackSkills::Make(const sim::Params& params,
                                                  const AttackSkillNets& nets) {
   std::unique_ptr<AttackSkills> s(
-      new AttackSkills(skills::KickSkill(params, nets.kick, nets.kick_encodings)));
+      new AttackSkills(skills::KickSkill(params, nets.kick.nets, nets.kick.encodings)));
   s->intercept = std::make_unique<skills::InterceptSkill>(params, nets.intercept);
   s->go = std::make_unique<skills::GoToPositionSkill>(params, nets.go);
   s->dribble =

@@ -83,6 +83,7 @@ class MoveSet {
 
  private:
   std::vector<MoveSpec> specs_;
+  std::array<int, 7> first_{};  // the first id of each kind (MoveKind order)
   int num_attackers_;
 };
 
@@ -114,8 +115,7 @@ double ShotAimY(const sim::Params& params, const MoveRules& rules, int shot);
 
 /// The skills' value nets, read from disk once and shared read-only by every thread's skills.
 struct AttackSkillNets {
-  std::array<std::vector<rl::Net>, skills::kNumKickSpeedClasses> kick;
-  std::array<skills::KickEncoding, skills::kNumKickSpeedClasses> kick_encodings{};
+  skills::KickSkill::Nets kick;
   std::vector<rl::Net> intercept, go, dribble, hold;
   /// Loads every skill's shipped nets <nets_dir>/<task>-<preset label>.net (nets_dir "" =
   /// DataDir()/nets), each checked against the physics and its MDP; throws skills::SkillError /

@@ -77,14 +77,7 @@ int PpqPolicy::Choose(const AttackDecision& d, rl::Rng*) {
 PpqNets LoadPpqNets(const std::string& path, const AttackEnv& env) {
   const rl::NetFile f = rl::LoadNetFile(path);
   auto fail = [&](const std::string& what) { throw rl::FileError(path, what); };
-  if (f.Metadata("kind") != "ppq")
-    fail("not a PPQ net file (kind '" + io::Clip(f.Metadata("kind")) + "')");
-  const std::string task = AttackTaskName(env.settings);
-  if (f.Metadata("task") != task) fail("nets of task '" + io::Clip(f.Metadata("task")) + "'");
-  if (f.params_hash != sim::ParamsHash(env.params)) fail("trained under other physics");
-  if (f.Metadata("attack_settings") != DescribeAttackSettings(env.settings)) {
-    fail("trained on another attack task");
-  }
+  CheckAttackNetFile(f, path, env, "ppq");
   const AttackFeatureMap map(env.params, env.settings, env.rules);
   const int expected = env.moves.num_ball_moves();
   if (static_cast<int>(f.nets.size()) != expected) {

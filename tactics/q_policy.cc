@@ -21,21 +21,9 @@ AttackNets LoadAttackNets(const std::string& path, const AttackEnv& env, const r
   out.file = rl::LoadNetFile(path);
   const rl::NetFile& f = out.file;
   auto fail = [&](const std::string& what) { throw rl::FileError(path, what); };
-  if (f.Metadata("kind") != "tactic")
-    fail("not a tactic net file (kind '" + io::Clip(f.Metadata("kind")) + "')");
-  const std::string task = AttackTaskName(env.settings);
-  if (f.Metadata("task") != task) {
-    fail("nets of task '" + io::Clip(f.Metadata("task")) + "', this is " + task);
-  }
+  CheckAttackNetFile(f, path, env, "tactic");
   if (f.Metadata("learner") != learner) {
     fail("nets of learner '" + io::Clip(f.Metadata("learner")) + "', expected " + learner);
-  }
-  if (f.params_hash != sim::ParamsHash(env.params)) {
-    fail("trained under other physics (params hash " + rl::HexText(f.params_hash) + ", this is " +
-         rl::HexText(sim::ParamsHash(env.params)) + ")");
-  }
-  if (f.Metadata("attack_settings") != DescribeAttackSettings(env.settings)) {
-    fail("trained on another attack task: " + io::Clip(f.Metadata("attack_settings")));
   }
   const int per_agent = map->NumActions();
   const int agents = env.num_attackers();

@@ -14,21 +14,26 @@ KickSkill::Class::Class(const sim::Params& params, KickEncoding encoding, std::v
                         int c)
     : mdp(params, KickClassMdpSettings(c, encoding)), policy(&mdp, std::move(nets)) {}
 
-KickSkill KickSkill::Load(const sim::Params& params, const std::string& preset_label,
-                          const std::string& nets_dir) {
-  std::array<std::vector<rl::Net>, kNumKickSpeedClasses> nets;
-  std::array<KickEncoding, kNumKickSpeedClasses> encodings{};
+KickSkill::Nets KickSkill::LoadNets(const sim::Params& params, const std::string& preset_label,
+                                    const std::string& nets_dir) {
+  Nets n;
   for (int c = 0; c < kNumKickSpeedClasses; ++c) {
-    encodings[c] = KickEncoding::kK5;
+    n.encodings[c] = KickEncoding::kK5;
     if (!KickClassFeasible(params, c)) continue;
     const std::string task = KickTaskName(c);
     const std::string path = SkillNetPath(nets_dir, task, preset_label);
     rl::NetFile file = LoadSkillNetFile(path, params, task);
-    encodings[c] = KickNetEncoding(file, path);
-    CheckSkillNets(file, KickMdp(params, KickClassMdpSettings(c, encodings[c])), path);
-    nets[c] = std::move(file.nets);
+    n.encodings[c] = KickNetEncoding(file, path);
+    CheckSkillNets(file, KickMdp(params, KickClassMdpSettings(c, n.encodings[c])), path);
+    n.nets[c] = std::move(file.nets);
   }
-  return KickSkill(params, std::move(nets), encodings);
+  return n;
+}
+
+KickSkill KickSkill::Load(const sim::Params& params, const std::string& preset_label,
+                          const std::string& nets_dir) {
+  Nets n = LoadNets(params, preset_label, nets_dir);
+  return KickSkill(params, std::move(n.nets), n.encodings);
 }
 
 KickSkill::KickSkill(const sim::Params& params,

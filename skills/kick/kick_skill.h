@@ -35,6 +35,15 @@ class KickSkill {
   static KickSkill Load(const sim::Params& params, const std::string& preset_label,
                         const std::string& nets_dir = "");
 
+  /// What Load reads: every reachable class's checked nets and their encodings (empty: class not
+  /// available), e.g. to read them once and make many skills from them.
+  struct Nets {
+    std::array<std::vector<rl::Net>, kNumKickSpeedClasses> nets;
+    std::array<KickEncoding, kNumKickSpeedClasses> encodings{};
+  };
+  static Nets LoadNets(const sim::Params& params, const std::string& preset_label,
+                       const std::string& nets_dir = "");
+
   /// A skill from nets in memory: nets[c] are the value nets of speed class c (empty: class not
   /// available), encodings[c] their state encoding. Throws std::invalid_argument if a class's
   /// nets do not fit its MDP.

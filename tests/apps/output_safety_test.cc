@@ -67,21 +67,6 @@ void ExpectRefused(const ScratchDir& dir, const std::vector<std::string>& argv,
 }
 
 // The quick runs of each trainer, writing `out` (and, from it, the other outputs).
-std::vector<std::string> SkillRun(const std::string& out, int cycles) {
-  return {ToolPath("train-skill"),
-          "--skill",
-          "intercept",
-          "--cycles",
-          std::to_string(cycles),
-          "--trials",
-          "40",
-          "--eval-states",
-          "20",
-          "--threads",
-          "1",
-          "--out",
-          out};
-}
 std::vector<std::string> KickRun(const std::string& out, int cycles) {
   return {ToolPath("train-kick"),
           "--class",
@@ -124,7 +109,7 @@ TEST(OutputSafetyTest, TwoOutputsThatAreTheSameFileAreRefusedAndTheFileKept) {
   WriteTextFile(net, "hours of training");
   fs::create_symlink(net, dir.File("link.net"));
   const std::string same = dir.path().string() + "/./a.net";
-  ExpectRefused(dir, With(SkillRun(net, 1), {"--curve-csv", same}),
+  ExpectRefused(dir, With(QuickSkillRun(net, 1), {"--curve-csv", same}),
                 "--out and --curve-csv are the same file");
   ExpectRefused(dir, With(KickRun(net, 1), {"--checkpoint", dir.File("link.net")}),
                 "--out and --checkpoint are the same file");
@@ -156,7 +141,7 @@ TEST(OutputSafetyTest, FoldersPipesDevicesAndMissingFoldersAreRefusedAndNeverRep
   for (const auto& [path, mention] : bad) {
     ExpectRefused(dir, {ToolPath("demo"), "--out", path}, mention);
     ExpectRefused(dir, {ToolPath("train-ppq"), "--situations", "10", "--out", path}, mention);
-    ExpectRefused(dir, SkillRun(path, 1), mention);
+    ExpectRefused(dir, QuickSkillRun(path, 1), mention);
     ExpectRefused(dir, With(AttackRun("train-2v1", dir.File("ok.net"), 50), {"--checkpoint", path}),
                   mention);
   }
@@ -177,11 +162,12 @@ TEST(OutputSafetyTest, FoldersPipesDevicesAndMissingFoldersAreRefusedAndNeverRep
 TEST(OutputSafetyTest, ASecondRunOnFilesAnotherRunHoldsIsRefusedNamingIt) {
   const ScratchDir dir;
   const std::string net = dir.File("a.net");
-  ToolProcess first(SkillRun(net, 100000), dir.File("first.out"), dir.File("first.err"));
+  ToolProcess first(QuickSkillRun(net, 100000), dir.File("first.out"), dir.File("first.err"));
   ASSERT_TRUE(first.WaitForOutput("cycle 1/")) << first.Stderr();
   const std::string holder = "process " + std::to_string(first.pid());
-  ExpectRefused(dir, SkillRun(net, 1), holder, true);  // the same --out
-  ExpectRefused(dir, With(SkillRun(dir.File("b.net"), 1), {"--checkpoint", net + ".ckpt"}), holder,
+  ExpectRefused(dir, QuickSkillRun(net, 1), holder, true);  // the same --out
+  ExpectRefused(dir, With(QuickSkillRun(dir.File("b.net"), 1), {"--checkpoint", net + ".ckpt"}),
+                holder,
                 true);  // another --out, the same checkpoint
   ExpectRefused(
       dir, With(AttackRun("train-2v1", dir.File("c.net"), 50), {"--curve-csv", dir.File("a.csv")}),
@@ -202,16 +188,6 @@ TEST(OutputSafetyTest, ASecondRunOnFilesAnotherRunHoldsIsRefusedNamingIt) {
   attack.Kill(SIGINT);
   EXPECT_EQ(attack.Wait().code, 130) << attack.Stderr();
   EXPECT_TRUE(Leftovers(dir).empty());
-}
-
-// The command printed after "resume with:".
-std::string ResumeCommand(const std::string& out) {
-  const std::string marker = "resume with:\n";
-  const size_t at = out.find(marker);
-  if (at == std::string::npos) return "";
-  const size_t start = out.find_first_not_of(' ', at + marker.size());
-  const size_t end = out.find('\n', start);
-  return out.substr(start, end == std::string::npos ? std::string::npos : end - start);
 }
 
 // Interrupts `argv` (writing `net`) after its first progress line, runs the resume command it

@@ -203,6 +203,34 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
+/// The cheap training run the apps tests repeat: the intercept move, `cycles` short learning
+/// cycles on one thread, writing `out` and beside it out.ckpt, the curve CSV and SVG.
+inline std::vector<std::string> QuickSkillRun(const std::string& out, int cycles) {
+  return {ToolPath("train-skill"),
+          "--skill",
+          "intercept",
+          "--cycles",
+          std::to_string(cycles),
+          "--trials",
+          "40",
+          "--eval-states",
+          "20",
+          "--threads",
+          "1",
+          "--out",
+          out};
+}
+
+/// The command line a stopped trainer printed after "resume with:" (the line below it), or "".
+inline std::string ResumeCommand(const std::string& out) {
+  const std::string marker = "resume with:\n";
+  const size_t at = out.find(marker);
+  if (at == std::string::npos) return "";
+  const size_t start = out.find_first_not_of(' ', at + marker.size());
+  const size_t end = out.find('\n', start);
+  return out.substr(start, end == std::string::npos ? std::string::npos : end - start);
+}
+
 /// Runs a tool to its end (stdout and stderr to files beside `log_stem`); returns how it ended.
 inline ExitStatus RunTool(const std::vector<std::string>& argv, const std::string& log_stem,
                           std::string* out = nullptr) {

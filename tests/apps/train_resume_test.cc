@@ -34,34 +34,10 @@ constexpr int kCycles = 10;
 
 // The cheap run every test repeats: the intercept move, 10 short learning cycles on one thread
 // (about 0.5 s on an idle core), writing `out` and beside it out.ckpt, the curve CSV and SVG.
-std::vector<std::string> TrainArgs(const std::string& out) {
-  return {ToolPath("train-skill"),
-          "--skill",
-          "intercept",
-          "--cycles",
-          std::to_string(kCycles),
-          "--trials",
-          "40",
-          "--eval-states",
-          "20",
-          "--threads",
-          "1",
-          "--out",
-          out};
-}
+std::vector<std::string> TrainArgs(const std::string& out) { return QuickSkillRun(out, kCycles); }
 
 // The curve CSV beside a net file (out minus ".net" plus ".csv").
 std::string CsvOf(const std::string& net) { return net.substr(0, net.size() - 4) + ".csv"; }
-
-// The command line printed after "resume with:" (the line below it), or "".
-std::string ResumeCommand(const std::string& out) {
-  const std::string marker = "resume with:\n";
-  const size_t at = out.find(marker);
-  if (at == std::string::npos) return "";
-  const size_t start = out.find_first_not_of(' ', at + marker.size());
-  const size_t end = out.find('\n', start);
-  return out.substr(start, end == std::string::npos ? std::string::npos : end - start);
-}
 
 class TrainResumeTest : public ::testing::Test {
  protected:

@@ -329,7 +329,9 @@ TEST_F(KickDefTest, DecideRowsTimeTheShippedNets) {
   EXPECT_EQ(rows[0].threads, 1);
   EXPECT_GT(rows[0].decisions, 0);
   EXPECT_GT(rows[0].decisions_per_s, 0.0);
-  EXPECT_EQ(report::RowJson(ResultRow(rows[0])).dump().rfind("{\"task\":\"decide-kick-2.5\",\"preset\":", 0),
+  EXPECT_EQ(report::RowJson(ResultRow(rows[0]))
+                .dump()
+                .rfind("{\"task\":\"decide-kick-2.5\",\"preset\":", 0),
             0u);
   // No net: nothing to time (a note with allow_missing).
   s.nets_dir = dir_.string();
