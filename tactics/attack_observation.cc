@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "tactics/attack_estimates.h"
+
 namespace stormer::tactics {
 namespace {
 
@@ -15,12 +17,6 @@ constexpr double kCap = 20.0;  // m, for the "/ 20" distances
 
 sim::Vec2 At(const Eigen::VectorXd& v, int i) { return {v[i], v[i + 1]}; }
 
-// Distance of an observation-frame point inside the pitch lines (negative outside).
-double InsidePitch(sim::Vec2 c) {
-  const double x = sim::kPitchHalfLength - c.x;  // field x
-  return std::min(sim::kPitchHalfLength - std::fabs(x), sim::kPitchHalfWidth - std::fabs(c.y));
-}
-
 }  // namespace
 
 double SegmentDistance(sim::Vec2 p, sim::Vec2 a, sim::Vec2 b) {
@@ -30,19 +26,28 @@ double SegmentDistance(sim::Vec2 p, sim::Vec2 a, sim::Vec2 b) {
   return (p - (a + ab * t)).R();
 }
 
-int DirectionTowardsGoal(sim::Vec2 from) {
-  const sim::Vec2 bearing = -from;
+sim::Vec2 ObsDirection(int k) {
+  const double th = DirectionAngle(k);
+  return {-std::cos(th), std::sin(th)};
+}
+
+int DirectionTowards(sim::Vec2 from, sim::Vec2 to) {
+  const sim::Vec2 bearing = to - from;
   int best = 0;
   double best_dot = -2.0;
   for (int k = 0; k < kNumDirections; ++k) {
-    const double th = DirectionAngle(k);
-    const double dot = bearing.Dot({-std::cos(th), std::sin(th)}) / std::max(bearing.R(), 1e-9);
+    const double dot = bearing.Dot(ObsDirection(k)) / std::max(bearing.R(), 1e-9);
     if (dot > best_dot + 1e-12) {
       best_dot = dot;
       best = k;
     }
   }
   return best;
+}
+
+double ObsInsidePitch(sim::Vec2 c) {
+  const double x = sim::kPitchHalfLength - c.x;  // field x
+  return std::min(sim::kPitchHalfLength - std::fabs(x), sim::kPitchHalfWidth - std::fabs(c.y));
 }
 
 AttackObservation Observe(const sim::Params& params, const AttackSettings& settings,
@@ -96,14 +101,14 @@ AttackObservation Observe(const sim::Params& params, const AttackSettings& setti
   o.v[L.Time()] = static_cast<double>(w.cycle) / settings.max_cycles;
   const double thr = settings.turn_threshold_deg;
   const int hz = settings.reach_horizon;
-  o.v[L.ReachSelf()] = EarliestReach(params, w, self, 100.0, thr, hz).cycles;
+  const double power = params.maxpower;
+  o.v[L.ReachSelf()] = EarliestReach(params, w, self, power, thr, hz).cycles;
   for (int j = 0; j < L.num_mates(); ++j) {
-    o.v[L.ReachMate(j)] = EarliestReach(params, w, o.mates[j], 100.0, thr, hz).cycles;
+    o.v[L.ReachMate(j)] = EarliestReach(params, w, o.mates[j], power, thr, hz).cycles;
   }
   int def_reach = hz + 1;
   for (int k = 0; k < nd; ++k) {
-    def_reach = std::min(
-        def_reach, EarliestReach(params, w, na + k, settings.defender_dash_power, thr, hz).cycles);
+    def_reach = std::min(def_reach, EarliestReach(params, w, na + k, power, thr, hz).cycles);
   }
   o.v[L.ReachDefender()] = def_reach;
   return o;
@@ -160,17 +165,21 @@ std::vector<std::string> AttackFeatureMap::FeatureNames(int action) const {
   } else if (kind == MoveKind::kPass) {
     n.push_back("pass_dist");
     n.push_back("pass_clear");
+    n.push_back("pass_reach_margin");
   } else if (kind == MoveKind::kShoot) {
     n.push_back("shot_dist");
     n.push_back("shot_angle");
     n.push_back("shot_clear");
+    n.push_back("shot_reach_clear");
   } else if (kind == MoveKind::kDribble) {
     n.push_back("cone_def");
     n.push_back("target_goal_dist");
     n.push_back("target_inside");
+    n.push_back("target_placement");
   } else if (kind == MoveKind::kGo) {
     n.push_back("target_goal_dist");
     n.push_back("target_def");
+    n.push_back("target_placement");
   }
   while (n.size() < common + kMoveFeatures) n.push_back("unused");
   return n;
@@ -212,11 +221,13 @@ void AttackFeatureMap::Features(const Eigen::VectorXd& obs, int action,
     return best;
   };
   const MoveSpec& move = moves_[action];
+  const AttackEstimates est(params_, rules_, L, obs);
   if (move.kind == MoveKind::kPass) {
     const sim::Vec2 mate = At(obs, L.Mate(move.index));
     out[i++] = (mate - ball).R() * kPosScale;
     out[i++] =
         least_defender_distance([&](sim::Vec2 d) { return SegmentDistance(d, ball, mate); }) / kCap;
+    out[i++] = std::clamp(est.EstimatePass(move.index).margin(), -20, 20) / 10.0;
   } else if (move.kind == MoveKind::kShoot) {
     // Observation frame: the goal centre at the origin, left = +y.
     const sim::Vec2 target = ObsShotTarget(params_, rules_, move.index);
@@ -226,9 +237,9 @@ void AttackFeatureMap::Features(const Eigen::VectorXd& obs, int action,
     out[i++] =
         least_defender_distance([&](sim::Vec2 d) { return SegmentDistance(d, ball, target); }) /
         kCap;
+    out[i++] = est.ShotClearance(ball, move.index) / 10.0;
   } else if (move.kind == MoveKind::kDribble) {
-    const double th = DirectionAngle(move.index);
-    const sim::Vec2 dir{-std::cos(th), std::sin(th)};
+    const sim::Vec2 dir = ObsDirection(move.index);
     out[i++] = least_defender_distance([&](sim::Vec2 d) {
                  const sim::Vec2 rel = d - self;
                  const double r = rel.R();
@@ -238,12 +249,13 @@ void AttackFeatureMap::Features(const Eigen::VectorXd& obs, int action,
                kCap;
     const sim::Vec2 target = self + dir * rules_.dribble_distance;
     out[i++] = target.R() * kPosScale;
-    out[i++] = InsidePitch(target) / 10.0;
+    out[i++] = ObsInsidePitch(target) / 10.0;
+    out[i++] = est.Placement(target) / 10.0;
   } else if (move.kind == MoveKind::kGo) {
-    const double th = DirectionAngle(move.index);
-    const sim::Vec2 target = self + sim::Vec2{-std::cos(th), std::sin(th)} * rules_.go_distance;
+    const sim::Vec2 target = self + ObsDirection(move.index) * rules_.go_distance;
     out[i++] = target.R() * kPosScale;
     out[i++] = least_defender_distance([&](sim::Vec2 d) { return (d - target).R(); }) / kCap;
+    out[i++] = est.Placement(target) / 10.0;
   }
   while (i < NumInputs(action)) out[i++] = 0.0;
 }

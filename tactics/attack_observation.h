@@ -18,13 +18,17 @@
 //
 // Q-net inputs (AttackFeatureMap): the observation scaled (positions / 50, velocities / 2.7,
 // reach cycles / 60), then per move:
-//   pass j      ball-teammate j distance / 50, least defender distance to the pass segment / 20
+//   pass j      ball-teammate j distance / 50, least defender distance to the pass segment / 20,
+//               the pass's reach margin (defender minus receiver cycles, attack_estimates.h,
+//               clipped to +-20) / 10
 //   shoot       ball-target distance / 50, the target's bearing from the ball relative to the
-//               goal axis / pi, least defender distance to the shot segment / 20
+//               goal axis / pi, least defender distance to the shot segment / 20, the shot's
+//               earliest-reach clearance (AttackEstimates::ShotClearance) / 10
 //   dribble k   nearest defender inside the 30-deg cone in direction k / 20 (1 if none within
-//               20 m), the 8 m point's distance to the goal centre / 50 and its distance inside
-//               the pitch lines / 10 (negative outside)
-//   go k        the 5 m point's distance to the goal centre / 50, its nearest defender / 20
+//               20 m), the 8 m point's distance to the goal centre / 50, its distance inside
+//               the pitch lines / 10 (negative outside) and its Placement / 10
+//   go k        the 5 m point's distance to the goal centre / 50, its nearest defender / 20, its
+//               Placement / 10
 //   intercept, wait, hold: nothing more
 // and zeros up to kMoveFeatures entries, so that all nets have the same inputs (one net file
 // holds them). Distances are capped at 20 m before scaling where "/ 20" is written.
@@ -69,7 +73,7 @@ class ObsLayout {
 };
 
 /// Move-specific Q-net inputs after the scaled observation (zero-padded).
-inline constexpr int kMoveFeatures = 3;
+inline constexpr int kMoveFeatures = 4;
 
 /// An attacker's observation.
 struct AttackObservation {
@@ -82,9 +86,15 @@ struct AttackObservation {
 
 /// Distance from p to the segment a-b, m.
 double SegmentDistance(sim::Vec2 p, sim::Vec2 a, sim::Vec2 b);
-/// The direction k (0..7, observation frame) nearest the bearing from `from` to the goal centre
-/// (the origin of the observation frame); ties: the lowest k.
-int DirectionTowardsGoal(sim::Vec2 from);
+/// The direction k (0..7, observation frame) nearest the bearing from `from` to `to`; ties: the
+/// lowest k.
+int DirectionTowards(sim::Vec2 from, sim::Vec2 to);
+/// The same towards the goal centre (the origin of the observation frame).
+inline int DirectionTowardsGoal(sim::Vec2 from) { return DirectionTowards(from, {0.0, 0.0}); }
+/// Direction k's unit vector in the observation frame.
+sim::Vec2 ObsDirection(int k);
+/// Distance of an observation-frame point inside the pitch lines (negative outside), m.
+double ObsInsidePitch(sim::Vec2 p);
 
 /// The observation of attacker `self` (0..N-1).
 AttackObservation Observe(const sim::Params& params, const AttackSettings& settings,

@@ -6,37 +6,91 @@
 
 namespace stormer::tactics {
 
-GreedyPolicy::GreedyPolicy(const AttackEnv& env, double shoot_distance)
+namespace {
+sim::Vec2 At(const Eigen::VectorXd& v, int i) { return {v[i], v[i + 1]}; }
+}  // namespace
+
+int SupportAnchor(sim::Vec2 self, sim::Vec2 ball) {
+  const sim::Vec2 spot = SupportSpot(ball);
+  if ((spot - self).R() <= 2.0) return kWait;
+  return kGo0 + DirectionTowards(self, spot);
+}
+
+GreedyPolicy::GreedyPolicy(const AttackEnv& env, const GreedyOptions& options)
     : params_(env.params),
       rules_(env.rules),
       moves_(env.moves),
       layout_(env.settings),
-      shoot_distance_(shoot_distance) {}
+      options_(options) {}
 
 int GreedyPolicy::Choose(const AttackDecision& d, rl::Rng*) {
   const Eigen::VectorXd& v = d.obs->v;
-  if (!d.obs->has_ball) return ReachesBallFirst(*d.obs, layout_) ? kIntercept : kWait;
-  // Observation frame: goal centre at the origin, the field in +x.
-  const sim::Vec2 ball{v[ObsLayout::Ball()], v[ObsLayout::Ball() + 1]};
-  if (ball.R() <= shoot_distance_) {
-    int best = moves_.Id(MoveKind::kShoot, 1);
-    double best_clear = -1.0;
-    for (int shot = 0; shot < kNumShots; ++shot) {
-      const sim::Vec2 target = ObsShotTarget(params_, rules_, shot);
-      double clear = 1e9;
-      for (int k = 0; k < layout_.num_defenders(); ++k) {
-        const int i = layout_.Defender(k);
-        clear = std::min(clear, SegmentDistance({v[i], v[i + 1]}, ball, target));
-      }
-      if (clear > best_clear) {
-        best_clear = clear;
-        best = moves_.Id(MoveKind::kShoot, shot);
+  const sim::Vec2 ball = At(v, ObsLayout::Ball());
+  const sim::Vec2 self = At(v, ObsLayout::Self());
+  if (!d.obs->has_ball) {
+    return ReachesBallFirst(*d.obs, layout_) ? kIntercept : SupportAnchor(self, ball);
+  }
+  const AttackEstimates est(params_, rules_, layout_, v, options_.model);
+  double clearance = 0.0;
+  const int shot = est.BestShot(ball, &clearance);
+  if (clearance > options_.shot_margin) return moves_.Id(MoveKind::kShoot, shot);
+  return moves_.Id(MoveKind::kDribble, DirectionTowardsGoal(self));
+}
+
+RulesPolicy::RulesPolicy(const AttackEnv& env, const RulesOptions& options)
+    : params_(env.params),
+      rules_(env.rules),
+      moves_(env.moves),
+      layout_(env.settings),
+      options_(options) {}
+
+int RulesPolicy::Choose(const AttackDecision& d, rl::Rng*) {
+  const Eigen::VectorXd& v = d.obs->v;
+  const AttackEstimates est(params_, rules_, layout_, v, options_.model);
+  const sim::Vec2 ball = est.ball();
+  const sim::Vec2 self = est.self();
+  const double w = options_.lane_weight;
+  if (!d.obs->has_ball) {
+    if (ReachesBallFirst(*d.obs, layout_)) return kIntercept;
+    int best = kWait;
+    double best_score = -1e18;
+    for (int k = -1; k < kNumDirections; ++k) {
+      const sim::Vec2 q = k < 0 ? self : self + ObsDirection(k) * rules_.go_distance;
+      double score = est.Placement(q) + w * std::min(est.LaneClearance(ball, q), 8.0);
+      if ((q - ball).R() < 6.0 || ObsInsidePitch(q) < 2.0) score -= 10.0;
+      if (score > best_score) {
+        best_score = score;
+        best = k < 0 ? kWait : kGo0 + k;
       }
     }
     return best;
   }
-  const int self = ObsLayout::Self();
-  return moves_.Id(MoveKind::kDribble, DirectionTowardsGoal({v[self], v[self + 1]}));
+  double clearance = 0.0;
+  const int shot = est.BestShot(ball, &clearance);
+  if (clearance > options_.shot_margin) return moves_.Id(MoveKind::kShoot, shot);
+  const double own = est.Placement(ball);
+  int best_mate = -1;
+  double best_mate_placement = own + options_.pass_gain;
+  for (int j = 0; j < est.num_mates(); ++j) {
+    const double placement = est.Placement(est.mate(j));
+    if (placement < best_mate_placement) continue;
+    if (est.EstimatePass(j).margin() < options_.pass_margin) continue;
+    best_mate = j;
+    best_mate_placement = placement;
+  }
+  if (best_mate >= 0) return moves_.Id(MoveKind::kPass, best_mate);
+  int best = DirectionTowardsGoal(self);
+  double best_score = -1e18;
+  for (int k = 0; k < kNumDirections; ++k) {
+    const sim::Vec2 target = self + ObsDirection(k) * rules_.dribble_distance;
+    if (ObsInsidePitch(target) < 1.0) continue;
+    const double score = est.Placement(target) + w * std::min(est.LaneClearance(self, target), 8.0);
+    if (score > best_score) {
+      best_score = score;
+      best = k;
+    }
+  }
+  return moves_.Id(MoveKind::kDribble, best);
 }
 
 ScriptPolicy::ScriptPolicy(const AttackEnv& env) : moves_(env.moves), layout_(env.settings) {}
@@ -49,10 +103,16 @@ int ScriptPolicy::Choose(const AttackDecision& d, rl::Rng*) {
 
 const std::vector<AttackBaselineDef>& AttackBaselines() {
   static const std::vector<AttackBaselineDef> baselines = {
-      {"greedy", "METHODS §3.6: intercept if first, else wait; shoot within 18 m, else dribble",
+      {"greedy",
+       "METHODS §3.6: intercept if first, else support; shoot when the shot is open, else "
+       "dribble at the goal",
        [](const AttackEnv& env) { return std::make_unique<GreedyPolicy>(env); }},
       {"script", "pass at once, then whoever has the ball shoots at the goal centre",
        [](const AttackEnv& env) { return std::make_unique<ScriptPolicy>(env); }},
+      {"rules",
+       "action-chain rules: shoot if open, pass if safe and better placed, else dribble into "
+       "space; off the ball open a pass",
+       [](const AttackEnv& env) { return std::make_unique<RulesPolicy>(env); }},
   };
   return baselines;
 }

@@ -16,6 +16,7 @@
 #include "libsim/params.h"
 #include "libsim/world_state.h"
 #include "tactics/attack_env.h"
+#include "tactics/attack_estimates.h"
 #include "tactics/attack_observation.h"
 #include "tactics/attack_task.h"
 #include "tactics/moves.h"
@@ -39,13 +40,20 @@ class AttackPolicy {
   virtual int Choose(const AttackDecision& decision, rl::Rng* rng) = 0;
 };
 
-/// The greedy baseline (METHODS.md §3.6): without the ball, the attacker that reaches it first
-/// (ReachesBallFirst) intercepts and the others wait; with the ball, within shoot_distance of
-/// the goal centre it shoots at the variant whose shot segment has the largest defender
-/// clearance, otherwise it dribbles in the direction nearest the goal bearing.
+/// The greedy baseline (METHODS.md §3.6), "gets the ball and tries to score": without the ball,
+/// the attacker that reaches it first (ReachesBallFirst) intercepts and the others keep the
+/// supporting position (SupportAnchor); with the ball, it shoots at the best shot variant
+/// whenever that shot's earliest-reach clearance (AttackEstimates::ShotClearance: no defender
+/// can reach the ball before it crosses the goal line) exceeds `shot_margin`, from any
+/// distance; otherwise it dribbles in the direction nearest the goal bearing.
+/// METHODS.md §3.6's greedy: shot_margin 0 (the shot is estimated to score), frozen with the task.
+struct GreedyOptions {
+  double shot_margin = 0.0;  // m
+  EstimateModel model;
+};
 class GreedyPolicy : public AttackPolicy {
  public:
-  explicit GreedyPolicy(const AttackEnv& env, double shoot_distance = 18.0);
+  explicit GreedyPolicy(const AttackEnv& env, const GreedyOptions& options = {});
   int Choose(const AttackDecision& decision, rl::Rng* rng) override;
 
  private:
@@ -53,7 +61,44 @@ class GreedyPolicy : public AttackPolicy {
   MoveRules rules_;
   MoveSet moves_;
   ObsLayout layout_;
-  double shoot_distance_;
+  GreedyOptions options_;
+};
+
+/// The off-ball move towards SupportSpot of the ball: go in the direction nearest its bearing
+/// while farther than 2 m from it, else wait.
+int SupportAnchor(sim::Vec2 self, sim::Vec2 ball);
+
+/// The rules baseline: a hand-coded attack in the style of the action-chain evaluation of the
+/// strongest RoboCup 2D teams, every with-ball move scored by the earliest-reach model
+/// (attack_estimates.h). With the ball: shoot at the best variant if its clearance exceeds
+/// shot_margin; else pass to the teammate with the best Placement if the first defender needs at
+/// least pass_margin cycles more than the receiver and the receiver's Placement beats the
+/// holder's by pass_gain; else dribble in the most open direction (the 8 m point inside the pitch
+/// by 1 m with the best Placement + lane_weight * min(the dribble lane's defender clearance,
+/// 8 m)). Without the ball: the attacker that reaches it first intercepts; the others move to
+/// the point (of the eight 5 m steps or staying) that opens a pass, by Placement + lane_weight *
+/// min(the pass lane's defender clearance, 8 m), points within 6 m of the ball or 2 m of a line
+/// scoring 10 less.
+/// The defaults are frozen with the task: chosen on calibration set 2 with the baseline alone
+/// (README "Calibration"), before any learned training.
+struct RulesOptions {
+  double shot_margin = 0.0;  // m
+  int pass_margin = 5;       // cycles
+  double pass_gain = 5.0;    // m
+  double lane_weight = 2.0;  // 1
+  EstimateModel model;
+};
+class RulesPolicy : public AttackPolicy {
+ public:
+  explicit RulesPolicy(const AttackEnv& env, const RulesOptions& options = {});
+  int Choose(const AttackDecision& decision, rl::Rng* rng) override;
+
+ private:
+  sim::Params params_;
+  MoveRules rules_;
+  MoveSet moves_;
+  ObsLayout layout_;
+  RulesOptions options_;
 };
 
 /// The script baseline, what a newcomer writes first: the attacker that has the ball at its
@@ -76,7 +121,7 @@ struct AttackBaselineDef {
   std::string summary;  // one line
   std::function<std::unique_ptr<AttackPolicy>(const AttackEnv&)> make;
 };
-/// The hand-coded baselines: greedy, script.
+/// The hand-coded baselines: greedy, script, rules.
 const std::vector<AttackBaselineDef>& AttackBaselines();
 
 /// The learned policy: greedy (epsilon = 0) or epsilon-greedy over one attacker's Q nets, with

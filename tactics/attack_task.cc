@@ -57,7 +57,6 @@ std::string DescribeAttackSettings(const AttackSettings& s) {
          "] def_offset_max=" + ExactText(s.def_offset_max) +
          " min_separation=" + ExactText(s.min_separation) +
          " def_ball_min_dist=" + ExactText(s.def_ball_min_dist) +
-         " defender_dash_power=" + ExactText(s.defender_dash_power) +
          " turn_threshold_deg=" + ExactText(s.turn_threshold_deg) +
          " reach_horizon=" + std::to_string(s.reach_horizon);
 }
@@ -98,9 +97,6 @@ void ValidateAttackSettings(const AttackSettings& s) {
   }
   if (!(s.def_ball_min_dist >= 1.2 && s.def_ball_min_dist <= 10.0)) {
     fail("def_ball_min_dist must be in [1.2, 10]");
-  }
-  if (!(s.defender_dash_power > 0.0 && s.defender_dash_power <= 100.0)) {
-    fail("defender_dash_power must be in (0, 100]");
   }
   if (!(s.turn_threshold_deg > 0.0 && s.turn_threshold_deg < 180.0)) {
     fail("turn_threshold_deg must be in (0, 180)");
@@ -192,43 +188,88 @@ sim::WorldState SampleAttackStart(const sim::Params& params, const AttackSetting
   }
 }
 
-Reach EarliestReach(const sim::Params& params, const sim::WorldState& w, int player,
-                    double dash_power, double turn_threshold_deg, int horizon) {
+Runner MakeRunner(const sim::Params& params, const sim::WorldState& w, int player,
+                  double dash_power) {
   const sim::Player& p = w.players[player];
-  const double radius = p.type.player_size + params.ball_size + p.type.kickable_margin;
-  const double accel = dash_power * p.type.dash_power_rate * p.effort;
+  Runner r;
+  r.pos = p.pos;
+  r.vel = p.vel;
+  r.body = p.body;
+  r.radius = p.type.player_size + params.ball_size + p.type.kickable_margin;
+  r.accel = dash_power * p.type.dash_power_rate * p.effort;
+  r.speed_max = p.type.player_speed_max;
+  r.decay = p.type.player_decay;
+  return r;
+}
+
+Runner DefaultRunner(const sim::Params& params, sim::Vec2 pos, sim::Vec2 vel) {
+  const sim::PlayerType type = sim::DefaultPlayerType(params);
+  Runner r;
+  r.pos = pos;
+  r.vel = vel;
+  r.facing = true;
+  r.radius = type.player_size + params.ball_size + type.kickable_margin;
+  r.accel = params.maxpower * type.dash_power_rate * type.effort_max;
+  r.speed_max = type.player_speed_max;
+  r.decay = type.player_decay;
+  return r;
+}
+
+Chase ChaseBall(const sim::Params& params, sim::Vec2 ball_pos, sim::Vec2 ball_vel, const Runner& r,
+                double turn_threshold_deg, int delay, int horizon) {
   const double turn_threshold = sim::Deg2Rad(turn_threshold_deg);
   // run: distance covered after t cycles of dashing from rest (server order: accelerate, clamp
   // the speed, move, decay); drift: the displacement of the current velocity.
   double run_prev = 0.0, run = 0.0, speed = 0.0;
   double ball_decay_pow = 1.0, player_decay_pow = 1.0;
-  sim::Vec2 ball = w.ball.pos;
+  auto advance_runner = [&]() {
+    player_decay_pow *= r.decay;
+    run_prev = run;
+    speed = std::fmin(speed + r.accel, r.speed_max);
+    run += speed;
+    speed *= r.decay;
+  };
+  for (int k = 0; k < delay; ++k) advance_runner();
+  Chase c;
+  c.slack = 1e9;
+  sim::Vec2 ball = ball_pos;
   for (int t = 0; t <= horizon; ++t) {
     const double ball_shift = DecaySum(ball_decay_pow, params.ball_decay, t);
-    ball = w.ball.pos + w.ball.vel * ball_shift;
-    const double drift_shift = DecaySum(player_decay_pow, p.type.player_decay, t);
-    const sim::Vec2 from = p.pos + p.vel * drift_shift;
-    const sim::Vec2 to_ball = ball - p.pos;
-    const bool needs_turn = to_ball.R() > radius &&
-                            std::fabs(sim::NormalizeAngle(to_ball.Th() - p.body)) > turn_threshold;
+    ball = ball_pos + ball_vel * ball_shift;
+    const double drift_shift = DecaySum(player_decay_pow, r.decay, t + delay);
+    const sim::Vec2 from = r.pos + r.vel * drift_shift;
+    const sim::Vec2 to_ball = ball - r.pos;
+    const bool needs_turn = !r.facing && to_ball.R() > r.radius &&
+                            std::fabs(sim::NormalizeAngle(to_ball.Th() - r.body)) > turn_threshold;
     const double covered = needs_turn ? run_prev : run;
-    if ((ball - from).R() - radius <= covered) return {t, ball};
-    // Advance one cycle.
+    const double beyond = (ball - from).R() - r.radius - covered;
+    c.slack = std::fmin(c.slack, beyond);
+    if (beyond <= 0.0) {
+      c.cycles = t;
+      c.point = ball;
+      return c;
+    }
     ball_decay_pow *= params.ball_decay;
-    player_decay_pow *= p.type.player_decay;
-    run_prev = run;
-    speed = std::fmin(speed + accel, p.type.player_speed_max);
-    run += speed;
-    speed *= p.type.player_decay;
+    advance_runner();
   }
-  return {horizon + 1, ball};
+  c.cycles = horizon + 1;
+  c.point = ball;
+  return c;
+}
+
+Reach EarliestReach(const sim::Params& params, const sim::WorldState& w, int player,
+                    double dash_power, double turn_threshold_deg, int horizon) {
+  const Chase c =
+      ChaseBall(params, w.ball.pos, w.ball.vel, MakeRunner(params, w, player, dash_power),
+                turn_threshold_deg, 0, horizon);
+  return {c.cycles, c.point};
 }
 
 sim::Command DefenderCommand(const sim::Params& params, const AttackSettings& s,
                              const sim::WorldState& w, int defender) {
   const sim::Player& p = w.players[defender];
-  const Reach reach = EarliestReach(params, w, defender, s.defender_dash_power,
-                                    s.turn_threshold_deg, s.reach_horizon);
+  const Reach reach =
+      EarliestReach(params, w, defender, params.maxpower, s.turn_threshold_deg, s.reach_horizon);
   sim::Vec2 to = reach.point - p.pos;
   if (to.R() < 1e-6) to = w.ball.pos - p.pos;
   const double error = sim::NormalizeAngle(to.Th() - p.body);
@@ -238,7 +279,7 @@ sim::Command DefenderCommand(const sim::Params& params, const AttackSettings& s,
     const double moment = sim::Rad2Deg(error) * (1.0 + p.type.inertia_moment * p.vel.R());
     return sim::Command::Turn(moment);
   }
-  return sim::Command::Dash(s.defender_dash_power);
+  return sim::Command::Dash(params.maxpower);
 }
 
 const char* AttackOutcomeName(AttackOutcome o) {

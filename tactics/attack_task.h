@@ -15,13 +15,14 @@
 //
 // The defenders' fixed policy: every cycle each one computes the earliest point where it can
 // reach the rolling ball (EarliestReach: the ball's noise-free roll against the defender's
-// straight run at full dash) and goes there, turning first when the direction is more than
-// turn_threshold_deg off its body.
+// straight run at full power, the server's maxpower) and goes there, turning first when the
+// direction is more than turn_threshold_deg off its body. No player of either side is slowed.
 //
-// Calibration (issue: tactics). The start sampler and the defender policy below were tuned ONCE,
-// with the greedy policy alone and before any learned policy was trained, so that greedy scores
-// near the paper's 35 % (2v1) and 10 % (2v2) on evaluation set 1; the numbers are then frozen.
-// See AttackSettings for every number and the README for the measurement.
+// Calibration (README "Calibration"). Only the start sampler was tuned, ONCE, with the greedy
+// baseline alone and before any learned policy was trained, on calibration set 2 (neither the
+// benchmark set 1 nor the progress set 0), so that greedy scores within 5 points of the paper's
+// 35 % (2v1) and 10 % (2v2) there; the numbers are frozen and pinned by
+// tests/tactics/attack_calibration_test.cc.
 #pragma once
 
 #include <cstdint>
@@ -54,16 +55,15 @@ struct AttackSettings {
   double body_spread_deg = 45.0;     // attackers' bodies face the goal +- this, deg
   double a2_dist_min = 5.0;          // A2 at U[min, max] m from A1, in the attacking half
   double a2_dist_max = 15.0;
-  double def_fraction_min = 0.15;  // each defender at this fraction of the way ball -> goal centre
-  double def_fraction_max = 0.5;
-  double def_offset_max = 5.0;     // shifted perpendicular by U[-this, this], m
+  double def_fraction_min = 0.25;  // each defender at this fraction of the way ball -> goal centre
+  double def_fraction_max = 0.8;
+  double def_offset_max = 4.0;     // shifted perpendicular by U[-this, this], m
   double min_separation = 2.0;     // all players at least this far apart, m
   double def_ball_min_dist = 3.0;  // defenders at least this far from the ball, m
 
-  // Defender policy.
-  double defender_dash_power = 30.0;  // dash power of the run to the ball (calibrated)
-  double turn_threshold_deg = 10.0;   // turn when the direction error exceeds this, deg
-  int reach_horizon = 60;             // cycles the earliest-reach search looks ahead
+  // Defender policy (at full power, params.maxpower: no player is slowed).
+  double turn_threshold_deg = 10.0;  // turn when the direction error exceeds this, deg
+  int reach_horizon = 60;            // cycles the earliest-reach search looks ahead
 };
 
 /// An entry of the task table.
@@ -106,6 +106,37 @@ inline constexpr sim::Vec2 kAttackGoal{sim::kPitchHalfLength, 0.0};
 sim::WorldState SampleAttackStart(const sim::Params& params, const AttackSettings& settings,
                                   uint64_t draw_seed, uint64_t noise_seed);
 
+/// A player of the earliest-reach model: it runs straight from `pos` (moving at `vel`) at a
+/// constant dash acceleration; a turn first costs one cycle unless `facing` says its body needs
+/// none.
+struct Runner {
+  sim::Vec2 pos, vel;
+  double body = 0.0;      // rad
+  bool facing = false;    // true: never turns (the body is taken to face the ball)
+  double radius = 1.085;  // kickable radius, m
+  double accel = 0.6;     // dash power * dash_power_rate * effort, m/cycle^2
+  double speed_max = 1.05, decay = 0.4;
+};
+/// Player `player` of `world` running at `dash_power`.
+Runner MakeRunner(const sim::Params& params, const sim::WorldState& world, int player,
+                  double dash_power);
+/// A player of the default type at full effort and full power (params.maxpower) at `pos`
+/// moving at `vel`, taken to face the ball (estimates from an observation, which has no
+/// defender body).
+Runner DefaultRunner(const sim::Params& params, sim::Vec2 pos, sim::Vec2 vel);
+
+/// The race of a runner to a ball rolling noise-free with ball_decay from `ball_pos` at
+/// `ball_vel`, the runner starting `delay` cycles before the ball (a kick still being made).
+struct Chase {
+  int cycles = 0;      // the first t (0..horizon) at which the ball is within the runner's
+                       // kickable radius, horizon + 1 if none
+  sim::Vec2 point;     // the ball then (after `horizon` cycles if none)
+  double slack = 0.0;  // the least over t = 0..min(cycles, horizon) of the ball's distance
+                       // beyond the runner's reach, m (<= 0 iff reached)
+};
+Chase ChaseBall(const sim::Params& params, sim::Vec2 ball_pos, sim::Vec2 ball_vel,
+                const Runner& runner, double turn_threshold_deg, int delay, int horizon);
+
 /// The earliest cycle t (0..horizon) at which player `player` running straight at full dash
 /// (`dash_power`) could have the ball, rolling noise-free with ball_decay, within its kickable
 /// radius, and the ball's position then (`point`). With no such t within the horizon: horizon+1
@@ -115,7 +146,7 @@ struct Reach {
   sim::Vec2 point;
 };
 /// A turn costs one cycle when the ball's direction is more than `turn_threshold_deg` off the
-/// body.
+/// body (ChaseBall of MakeRunner, no delay).
 Reach EarliestReach(const sim::Params& params, const sim::WorldState& world, int player,
                     double dash_power, double turn_threshold_deg, int horizon);
 

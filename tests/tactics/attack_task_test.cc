@@ -230,7 +230,7 @@ TEST(Defender, TurnsTowardsTheBallThenRuns) {
   sim::WorldState ahead = Scene(p, {0, 10}, {0, -10}, {{10.0, 0.0}}, {0.0, 0.5});
   const sim::Command c = DefenderCommand(p, s, ahead, 2);
   EXPECT_EQ(c.type, sim::CommandType::kDash);
-  EXPECT_DOUBLE_EQ(c.left.power, s.defender_dash_power);
+  EXPECT_DOUBLE_EQ(c.left.power, p.maxpower);  // full power: no defender is slowed
   // The defender of a real episode gets to a ball nobody plays.
   sim::WorldState w = Scene(p, {0, 10}, {0, -10}, {{10.0, 0.0}}, {20.0, 3.0});
   sim::Command cmds[3];
