@@ -1,9 +1,10 @@
 // benchmark: prints measured figures.
 // - With no task flag, or `--tactics`: the main job (tactics/attack_bench.h): for each task of
-//   --tasks (default 2v1,2v2; any of the task table), the baselines (greedy, script), PPQ and
-//   the learned policies (shipped nets) on the same held-out episodes (--test-set, default 1):
+//   --tasks (default 2v1,2v2; any of the task table), the baselines (greedy, script, rules), PPQ
+//   and the learned policies (shipped nets) on the same held-out episodes (--test-set, default 1):
 //   scoring rate, n, Wilson 95 % interval, mean cycles, McNemar p against greedy, the paper's
-//   figures; a few episodes per policy as .rcg logs (only with --rcg-dir).
+//   figures; then the same rows against the robustness defenders (--defenders); a few episodes
+//   per policy as .rcg logs (only with --rcg-dir).
 // - `--sim` times the simulator (cycles per second for one player and the ball, a noisy 2v2
 //   world on one thread, and a batch of 2v2 worlds on all cores) and the learned kick,
 //   intercept and dribble decisions per second on one core (rows decide-kick, ...).
@@ -68,12 +69,15 @@ Section TacticsSection(const stormer::tactics::AttackBenchSettings& attack) {
     s.rows.push_back(stormer::tactics::ResultRow(r));
   }
   char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "benchmark --tactics: preset %s, %d held-out episodes per row (set %llu), noisy "
-                "simulator; scored = goals; cycles = mean cycles to a goal; p McNemar: the policy "
-                "against greedy on the same episodes; paper: Riedmiller et al. 2000\n",
-                attack.preset.c_str(), attack.episodes,
-                static_cast<unsigned long long>(attack.test_set));
+  std::snprintf(
+      buf, sizeof buf,
+      "benchmark --tactics: preset %s, %d held-out episodes per row (set %llu), noisy "
+      "simulator; scored = goals; cycles = mean cycles to a goal; p McNemar: the policy "
+      "against greedy on the same episodes; p vs best: a learner against the best "
+      "baseline (greedy, script, rules, ppq) of its block; defenders: chase (the task's), "
+      "guard and mark (robustness: never trained against); paper: Riedmiller et al. "
+      "2000\n",
+      attack.preset.c_str(), attack.episodes, static_cast<unsigned long long>(attack.test_set));
   s.heading = buf;
   return s;
 }
@@ -213,6 +217,7 @@ int main(int argc, char** argv) {
   bool json = false;
   stormer::tactics::AttackBenchSettings attack;
   std::string tasks = "2v1,2v2";
+  std::string defenders = "chase,guard,mark";
   std::string preset = "v19";
   std::string skill;
   std::string variants;
@@ -277,6 +282,10 @@ int main(int argc, char** argv) {
                  "--tactics: tasks of " + stormer::tactics::AttackTaskNames() +
                      ", e.g. 2v1,3v2 (default: 2v1,2v2)")
       ->capture_default_str();
+  app.add_option("--defenders", defenders,
+                 "--tactics: defender styles, one block of rows each: chase (the task's), guard "
+                 "(the goal mouth), mark (the attacker without the ball)")
+      ->capture_default_str();
   app.add_option("--rcg-episodes", attack.rcg_episodes, "--tactics: logged episodes per policy")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
@@ -322,6 +331,7 @@ int main(int argc, char** argv) {
     }
     if (tactics_rows) {
       attack.tasks = apps::ListFlag(tasks, "--tasks", /*allow_empty=*/false);
+      attack.defenders = apps::ListFlag(defenders, "--defenders", /*allow_empty=*/false);
       attack.preset = preset;
       attack.nets_dir = bench.nets_dir;
       attack.test_set = bench.test_set;

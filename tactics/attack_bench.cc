@@ -1,6 +1,7 @@
 // The tactics benchmark (attack_bench.h).
 #include "tactics/attack_bench.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -125,6 +126,14 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
                                                std::vector<std::string>* notes) {
   std::vector<AttackBenchRow> rows;
   CheckTaskList(s.tasks);
+  if (s.defenders.empty()) throw std::invalid_argument("--defenders: no style given (e.g. chase)");
+  for (const std::string& d : s.defenders) {
+    try {
+      ParseDefenderStyle(d);
+    } catch (const std::invalid_argument& err) {
+      throw std::invalid_argument(std::string("--defenders: ") + err.what());
+    }
+  }
   const io::OutputClaim logs = ClaimLogs(s);
   const std::string tactic_dir = s.tactic_nets_dir.empty() ? s.nets_dir : s.tactic_nets_dir;
   for (const std::string& task : s.tasks) {
@@ -188,53 +197,87 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
     e.set = s.test_set;
     e.episodes = s.episodes;
     e.threads = s.threads;
-    std::vector<bool> greedy_goals;
-    auto add_row = [&](const Candidate& c, const AttackEvalResult& r, const std::string& name) {
-      AttackBenchRow row;
-      row.task = task;
-      row.policy = name;
-      row.source = c.source;
-      row.summary = r.summary;
-      row.lost = r.lost;
-      row.out = r.out;
-      row.timeouts = r.timeouts;
-      row.mean_passes = r.mean_passes;
-      row.seconds = r.seconds;
-      const std::vector<bool> goals = r.Goals();
-      if (name == "greedy") {
-        greedy_goals = goals;
-        row.paper_rate = env.task.paper_greedy_rate;
-      } else {
-        const rl::McNemarResult m = rl::McNemar(goals, greedy_goals);
-        row.p_mcnemar = m.p_value;
-        row.only_policy = static_cast<int>(m.only_a);
-        row.only_greedy = static_cast<int>(m.only_b);
-        if (name == "learned") row.paper_rate = env.task.paper_learned_rate;
+    for (const std::string& style_name : s.defenders) {
+      AttackEnv style_env = env;
+      style_env.defenders = ParseDefenderStyle(style_name);
+      const bool main_rows = style_env.defenders == DefenderStyle::kChase;
+      std::vector<bool> greedy_goals;
+      // The baselines' goals in this block (greedy, script, rules, ppq), best first by rate.
+      std::vector<std::pair<std::string, std::vector<bool>>> baseline_goals;
+      auto add_row = [&](const Candidate& c, const AttackEvalResult& r, const std::string& name) {
+        AttackBenchRow row;
+        row.task = task;
+        row.defenders = style_name;
+        row.policy = name;
+        row.source = c.source;
+        row.summary = r.summary;
+        row.lost = r.lost;
+        row.out = r.out;
+        row.timeouts = r.timeouts;
+        row.mean_passes = r.mean_passes;
+        row.seconds = r.seconds;
+        const std::vector<bool> goals = r.Goals();
+        const bool baseline = c.q == nullptr;
+        if (baseline) {
+          baseline_goals.emplace_back(name, goals);
+        } else {
+          int best_goals = -1;
+          for (const auto& [b, g] : baseline_goals) {
+            const rl::McNemarResult m = rl::McNemar(goals, g);
+            row.p_baselines.emplace_back(b, m.p_value);
+            const int n = static_cast<int>(std::count(g.begin(), g.end(), true));
+            if (n > best_goals) {
+              best_goals = n;
+              row.best_baseline = b;
+              row.p_best_baseline = m.p_value;
+            }
+          }
+        }
+        if (name == "greedy") {
+          greedy_goals = goals;
+          if (main_rows) row.paper_rate = env.task.paper_greedy_rate;
+        } else {
+          const rl::McNemarResult m = rl::McNemar(goals, greedy_goals);
+          row.p_mcnemar = m.p_value;
+          row.only_policy = static_cast<int>(m.only_a);
+          row.only_greedy = static_cast<int>(m.only_b);
+          if (name == "learned" && main_rows) row.paper_rate = env.task.paper_learned_rate;
+        }
+        rows.push_back(row);
+      };
+      for (const Candidate& c : candidates) {
+        add_row(c, EvaluateAttack(style_env, FactoryOf(style_env, c), e), c.policy);
+        if (main_rows) WriteLogs(style_env, s, task, c, notes);
       }
-      rows.push_back(row);
-    };
-    std::vector<std::pair<const Candidate*, AttackEvalResult>> learner_results;
-    for (const Candidate& c : candidates) {
-      add_row(c, EvaluateAttack(env, FactoryOf(env, c), e), c.policy);
-      WriteLogs(env, s, task, c, notes);
-    }
-    for (const Candidate& c : learners) {
-      learner_results.emplace_back(&c, EvaluateAttack(env, FactoryOf(env, c), e));
-    }
-    if (best != nullptr) {
-      for (const auto& [c, r] : learner_results) {
-        if (c == best) {
+      std::vector<std::pair<const Candidate*, AttackEvalResult>> learner_results;
+      for (const Candidate& c : learners) {
+        learner_results.emplace_back(&c, EvaluateAttack(style_env, FactoryOf(style_env, c), e));
+      }
+      if (best != nullptr) {
+        for (const auto& [c, r] : learner_results) {
+          if (c != best) continue;
           add_row(*c, r, "learned");
           Candidate named = *c;
           named.policy = "learned";
-          WriteLogs(env, s, task, named, notes);
+          if (main_rows) WriteLogs(style_env, s, task, named, notes);
         }
       }
+      for (const auto& [c, r] : learner_results) add_row(*c, r, c->policy);
     }
-    for (const auto& [c, r] : learner_results) add_row(*c, r, c->policy);
   }
   return rows;
 }
+
+namespace {
+
+nlohmann::ordered_json BaselinesJson(const AttackBenchRow& r) {
+  if (r.best_baseline.empty()) return nullptr;
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& [name, p] : r.p_baselines) j[name] = p;
+  return j;
+}
+
+}  // namespace
 
 report::Row ResultRow(const AttackBenchRow& r) {
   using report::Format;
@@ -242,6 +285,7 @@ report::Row ResultRow(const AttackBenchRow& r) {
   const double pct = 100.0;
   report::Row row;
   row.Text("task", r.task, {"task", 5})
+      .Text("defenders", r.defenders, {"defenders", 9})
       .Text("policy", r.policy, {"policy", 11})
       .Int("n", r.summary.n, {"n", 6})
       .Int("successes", r.summary.successes)
@@ -254,6 +298,12 @@ report::Row ResultRow(const AttackBenchRow& r) {
       .Real("mean_cycles", r.summary.mean_steps, "%.1f", {"cycles", 8})
       .OptionalReal("p_mcnemar", greedy ? std::nullopt : std::optional<double>(r.p_mcnemar), "%.2g",
                     {"p McNemar", 10})
+      .OptionalReal(
+          "p_best_baseline",
+          r.best_baseline.empty() ? std::nullopt : std::optional<double>(r.p_best_baseline), "%.2g")
+      .Shown(
+          r.best_baseline.empty() ? "-" : Format("%.2g", r.p_best_baseline) + " " + r.best_baseline,
+          {"p vs best", 16})
       .Int("only_policy", r.only_policy)
       .Int("only_greedy", r.only_greedy)
       .OptionalReal("paper_rate",
@@ -263,6 +313,9 @@ report::Row ResultRow(const AttackBenchRow& r) {
       .Int("out", r.out, {"out", 5})
       .Int("timeouts", r.timeouts, {"time", 5})
       .Real("mean_passes", r.mean_passes, "%.2f", {"passes", 7})
+      .Json("best_baseline", r.best_baseline.empty() ? nlohmann::ordered_json(nullptr)
+                                                     : nlohmann::ordered_json(r.best_baseline))
+      .Json("p_baselines", BaselinesJson(r))
       .Text("nets", r.source)
       .Real("seconds", r.seconds, "%g");
   return row;

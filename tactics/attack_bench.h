@@ -38,11 +38,15 @@ struct AttackBenchSettings {
   std::string rcg_dir;         // the .rcg logs' folder ("" = no logs: written only where asked)
   int rcg_episodes = 2;        // logged episodes per policy
   bool allow_missing = false;  // skip a policy whose nets are missing (else an error)
+  /// The defenders' styles, one block of rows each (DefenderStyle): the task's (chase) first,
+  /// then the robustness rows against defenders no policy trained with.
+  std::vector<std::string> defenders = {"chase", "guard", "mark"};
 };
 
 /// One row.
 struct AttackBenchRow {
   std::string task;
+  std::string defenders = "chase";  // DefenderStyleName
   std::string policy;
   std::string source;          // the net file, or "" for greedy
   rl::SuccessSummary summary;  // goals; mean_steps = mean cycles to a goal
@@ -52,18 +56,25 @@ struct AttackBenchRow {
   int only_policy = 0;       // episodes this policy scored and greedy did not
   int only_greedy = 0;       // and the other way round
   double paper_rate = -1.0;  // the paper's figure (-1: none)
-  double seconds = 0.0;      // wall time of the evaluation [timing]
+  // Against the baselines of the same block (AttackBaselines() and ppq), for the learned rows:
+  // the McNemar p against each (in row order), and the best-scoring baseline's name and p.
+  std::vector<std::pair<std::string, double>> p_baselines;
+  std::string best_baseline;
+  double p_best_baseline = 1.0;
+  double seconds = 0.0;  // wall time of the evaluation [timing]
 };
 
 /// Runs the benchmark; `notes` receives one line per skipped policy or written log.
 std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& settings,
                                                std::vector<std::string>* notes);
 
-/// The row as a result row (libreport): JSON {"task", "policy", "n", "successes", "rate",
-/// "ci95", "mean_cycles", "p_mcnemar", "only_policy", "only_greedy", "paper_rate", "lost", "out",
-/// "timeouts", "mean_passes", "nets", "seconds"} (exact values; p_mcnemar null for greedy,
+/// The row as a result row (libreport): JSON {"task", "defenders", "policy", "n", "successes",
+/// "rate", "ci95", "mean_cycles", "p_mcnemar", "only_policy", "only_greedy", "paper_rate", "lost",
+/// "out", "timeouts", "mean_passes", "best_baseline", "p_best_baseline", "p_baselines", "nets",
+/// "seconds"} (exact values; p_mcnemar null for greedy, the baseline fields null for the baselines,
 /// paper_rate null without a figure); table columns task, policy, n, scored (%), 95% CI (%),
-/// cycles, p McNemar, paper, lost, out, time, passes.
+/// cycles, p McNemar, p vs best (the best baseline), paper, lost, out, time, passes (defenders
+/// after task).
 report::Row ResultRow(const AttackBenchRow& row);
 
 }  // namespace stormer::tactics

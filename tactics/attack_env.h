@@ -24,6 +24,9 @@ struct AttackEnv {
   MoveRules rules;
   MoveSet moves;
   std::shared_ptr<const AttackSkillNets> skill_nets;
+  /// The defenders' policy: the task's (kChase) unless a robustness row sets another; not part
+  /// of the settings that net files record.
+  DefenderStyle defenders = DefenderStyle::kChase;
 
   int num_attackers() const { return settings.num_attackers; }
   /// What the moves read.

@@ -65,7 +65,7 @@ AttackEpisodeResult RunAttackEpisode(const AttackEnv& env, AttackSkills* skills,
     }
     for (int i = 0; i < na; ++i) commands[i] = MoveCommand(context, world, i, running[i], skills);
     for (int d = na; d < world.num_players; ++d) {
-      commands[d] = DefenderCommand(params, settings, world, d);
+      commands[d] = DefenderCommand(params, settings, world, d, env.defenders);
     }
     const sim::StepEvents events =
         sim::Step(params, &world, std::span<const sim::Command>(commands, world.num_players));

@@ -11,12 +11,14 @@ namespace stormer::tactics {
 AttackLearnerDef IqlLearnerDef();
 AttackLearnerDef OptimisticLearnerDef();
 AttackLearnerDef NfqLearnerDef();
+AttackLearnerDef LambdaLearnerDef();
 
 const std::vector<AttackLearnerDef>& AttackLearners() {
   static const std::vector<AttackLearnerDef> learners = {
       IqlLearnerDef(),
       OptimisticLearnerDef(),
       NfqLearnerDef(),
+      LambdaLearnerDef(),
   };
   return learners;
 }

@@ -1,6 +1,7 @@
 // The attack task: settings, start sampler, defender policy, episode rules (attack_task.h).
 #include "tactics/attack_task.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -265,21 +266,104 @@ Reach EarliestReach(const sim::Params& params, const sim::WorldState& w, int pla
   return {c.cycles, c.point};
 }
 
-sim::Command DefenderCommand(const sim::Params& params, const AttackSettings& s,
-                             const sim::WorldState& w, int defender) {
+namespace {
+
+// A turn towards `direction` (the moment that turns by the error at the current speed: the
+// server divides by 1 + inertia_moment * speed; Step clamps it to the legal range).
+sim::Command TurnTowards(const sim::Player& p, double direction) {
+  const double error = sim::NormalizeAngle(direction - p.body);
+  return sim::Command::Turn(sim::Rad2Deg(error) * (1.0 + p.type.inertia_moment * p.vel.R()));
+}
+
+// Turn when the direction to `to` is more than the threshold off the body, else dash at full
+// power.
+sim::Command RunTo(const sim::Params& params, const AttackSettings& s, const sim::Player& p,
+                   sim::Vec2 to) {
+  const double error = sim::NormalizeAngle(to.Th() - p.body);
+  if (std::fabs(error) > sim::Deg2Rad(s.turn_threshold_deg)) return TurnTowards(p, to.Th());
+  return sim::Command::Dash(params.maxpower);
+}
+
+sim::Command ChaseCommand(const sim::Params& params, const AttackSettings& s,
+                          const sim::WorldState& w, int defender) {
   const sim::Player& p = w.players[defender];
   const Reach reach =
       EarliestReach(params, w, defender, params.maxpower, s.turn_threshold_deg, s.reach_horizon);
   sim::Vec2 to = reach.point - p.pos;
   if (to.R() < 1e-6) to = w.ball.pos - p.pos;
-  const double error = sim::NormalizeAngle(to.Th() - p.body);
-  if (std::fabs(error) > sim::Deg2Rad(s.turn_threshold_deg)) {
-    // The moment that turns by `error` at the current speed (the server divides by
-    // 1 + inertia_moment * speed); Step clamps it to the legal range.
-    const double moment = sim::Rad2Deg(error) * (1.0 + p.type.inertia_moment * p.vel.R());
-    return sim::Command::Turn(moment);
+  return RunTo(params, s, p, to);
+}
+
+}  // namespace
+
+const char* DefenderStyleName(DefenderStyle style) {
+  switch (style) {
+    case DefenderStyle::kChase:
+      return "chase";
+    case DefenderStyle::kGuard:
+      return "guard";
+    case DefenderStyle::kMark:
+      return "mark";
   }
-  return sim::Command::Dash(params.maxpower);
+  return "?";
+}
+
+DefenderStyle ParseDefenderStyle(const std::string& name) {
+  for (DefenderStyle d : {DefenderStyle::kChase, DefenderStyle::kGuard, DefenderStyle::kMark}) {
+    if (name == DefenderStyleName(d)) return d;
+  }
+  throw std::invalid_argument("defenders '" + io::Clip(name) + "': one of chase, guard, mark");
+}
+
+sim::Command DefenderCommand(const sim::Params& params, const AttackSettings& s,
+                             const sim::WorldState& w, int defender, DefenderStyle style) {
+  if (style == DefenderStyle::kChase) return ChaseCommand(params, s, w, defender);
+  // With two or more defenders the one nearest the ball chases.
+  if (s.num_defenders >= 2 && NearestDefender(w, w.ball.pos) == defender) {
+    return ChaseCommand(params, s, w, defender);
+  }
+  // Chase whenever it reaches the ball before every attacker.
+  const int own =
+      EarliestReach(params, w, defender, params.maxpower, s.turn_threshold_deg, s.reach_horizon)
+          .cycles;
+  bool first = own <= s.reach_horizon;
+  for (int a = 0; a < s.num_attackers && first; ++a) {
+    const int theirs =
+        EarliestReach(params, w, a, params.maxpower, s.turn_threshold_deg, s.reach_horizon).cycles;
+    if (theirs <= own) first = false;
+  }
+  if (first) return ChaseCommand(params, s, w, defender);
+  sim::Vec2 spot;
+  if (style == DefenderStyle::kGuard) {
+    const sim::Vec2 from_goal = w.ball.pos - kAttackGoal;
+    const double dist = from_goal.R();
+    const double r = dist < 10.0 ? 0.5 * dist : 5.0;
+    spot = kAttackGoal + from_goal * (r / std::max(dist, 1e-9));
+  } else {
+    // The attacker without the ball nearest the goal.
+    const int holder = BallHolder(params, w);
+    int marked = -1;
+    for (int a = 0; a < s.num_attackers; ++a) {
+      if (a == holder) continue;
+      if (marked < 0 ||
+          (w.players[a].pos - kAttackGoal).R() < (w.players[marked].pos - kAttackGoal).R()) {
+        marked = a;
+      }
+    }
+    const sim::Vec2 m = w.players[marked].pos;
+    const sim::Vec2 to_ball = w.ball.pos - m;
+    spot = m + to_ball * (2.0 / std::max(to_ball.R(), 1e-9));
+  }
+  const sim::Player& p = w.players[defender];
+  const sim::Vec2 to = spot - p.pos;
+  if (to.R() <= 0.5) {
+    const double face = (w.ball.pos - p.pos).Th();
+    if (std::fabs(sim::NormalizeAngle(face - p.body)) > sim::Deg2Rad(s.turn_threshold_deg)) {
+      return TurnTowards(p, face);
+    }
+    return sim::Command::None();
+  }
+  return RunTo(params, s, p, to);
 }
 
 const char* AttackOutcomeName(AttackOutcome o) {

@@ -150,9 +150,28 @@ struct Reach {
 Reach EarliestReach(const sim::Params& params, const sim::WorldState& world, int player,
                     double dash_power, double turn_threshold_deg, int horizon);
 
+/// The defenders' policy. kChase is the task's (every defender runs to its earliest reach
+/// point); the others are the robustness rows' defenders that no learner trained against: with
+/// two or more defenders the one nearest the ball chases as in kChase and every other plays the
+/// role below; a lone defender plays the role itself:
+///   kGuard  stands on the segment goal centre - ball, 5 m from the goal centre (halfway when
+///           the ball is nearer than 10 m): it guards the goal mouth;
+///   kMark   stands 2 m from the attacker without the ball nearest the goal, on its side towards
+///           the ball: it marks the receiver of a pass.
+/// A defender in a role chases the ball instead whenever it can reach it before every attacker
+/// (EarliestReach). It moves like the chaser: a turn when the target is more than
+/// turn_threshold_deg off its body, else a dash at full power; within 0.5 m of its point it
+/// turns to face the ball.
+enum class DefenderStyle : uint8_t { kChase = 0, kGuard = 1, kMark = 2 };
+/// "chase", "guard", "mark".
+const char* DefenderStyleName(DefenderStyle style);
+/// The style named `name`; throws std::invalid_argument "defenders 'x': one of chase, guard, mark".
+DefenderStyle ParseDefenderStyle(const std::string& name);
+
 /// The defender policy's command for player `defender`.
 sim::Command DefenderCommand(const sim::Params& params, const AttackSettings& settings,
-                             const sim::WorldState& world, int defender);
+                             const sim::WorldState& world, int defender,
+                             DefenderStyle style = DefenderStyle::kChase);
 
 /// How an episode (or a cycle) ended.
 enum class AttackOutcome : uint8_t {

@@ -13,7 +13,8 @@ struct IqlKnobs {
 
 rl::SettingsTable<IqlKnobs> IqlTable() {
   rl::SettingsTable<IqlKnobs> t;
-  t.push_back(rl::NumberSetting<IqlKnobs, double>("lr", "--lr", "iql, optimistic: online step",
+  t.push_back(rl::NumberSetting<IqlKnobs, double>("lr", "--lr",
+                                                  "iql, optimistic, lambda: online step",
                                                   rl::kSettingAll, &IqlKnobs::lr, 0.0, 10.0));
   return t;
 }

@@ -20,7 +20,7 @@ struct OptimisticKnobs {
 rl::SettingsTable<OptimisticKnobs> OptimisticTable() {
   using K = OptimisticKnobs;
   rl::SettingsTable<K> t;
-  t.push_back(rl::NumberSetting<K, double>("lr", "--lr", "iql, optimistic: online step",
+  t.push_back(rl::NumberSetting<K, double>("lr", "--lr", "iql, optimistic, lambda: online step",
                                            rl::kSettingAll, &K::lr, 0.0, 10.0));
   t.push_back(rl::NumberSetting<K, double>("lr_up", "--lr-up",
                                            "optimistic: step when the target raises Q",

@@ -73,7 +73,7 @@ bool LabelMove(const AttackEnv& env, AttackSkills* skills, sim::WorldState w, in
       commands[mate] = MoveCommand(context, w, mate, mate_move, skills);
     }
     for (int d = na; d < w.num_players; ++d) {
-      commands[d] = DefenderCommand(p, env.settings, w, d);
+      commands[d] = DefenderCommand(p, env.settings, w, d, env.defenders);
     }
     const sim::StepEvents ev =
         sim::Step(p, &w, std::span<const sim::Command>(commands, w.num_players));

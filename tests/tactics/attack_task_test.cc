@@ -242,6 +242,42 @@ TEST(Defender, TurnsTowardsTheBallThenRuns) {
   EXPECT_EQ(o, AttackOutcome::kLost);
 }
 
+TEST(AttackDefender, GuardAndMarkTakeTheirSpotsAndChaseABallTheyReachFirst) {
+  const sim::Params p = V19();
+  const AttackSettings s = Settings(1);
+  EXPECT_EQ(ParseDefenderStyle("guard"), DefenderStyle::kGuard);
+  EXPECT_THROW(ParseDefenderStyle("zonal"), std::invalid_argument);
+  // A1 (player 0) holds the ball 25 m out; A2 (player 1) is the attacker without it.
+  auto run = [&](DefenderStyle style, sim::Vec2 def, int cycles) {
+    sim::WorldState w = Scene(p, {27.5, 0}, {40, -10}, {def}, {28.1, 0});
+    sim::Command cmds[3];
+    for (int t = 0; t < cycles; ++t) {
+      cmds[2] = DefenderCommand(p, s, w, 2, style);
+      sim::Step(p, &w, std::span<const sim::Command>(cmds, 3));
+    }
+    return w;
+  };
+  // The guard goes to 5 m in front of the goal centre on the ball's line, and stays.
+  const sim::WorldState g = run(DefenderStyle::kGuard, {45, 5}, 40);
+  EXPECT_LT((g.players[2].pos - sim::Vec2{47.5, 0}).R(), 1.0);
+  // The marker goes to 2 m from A2 towards the ball.
+  const sim::Vec2 a2{40, -10};
+  const sim::Vec2 mark = a2 + (sim::Vec2{28.1, 0} - a2) * (2.0 / (sim::Vec2{28.1, 0} - a2).R());
+  const sim::WorldState m = run(DefenderStyle::kMark, {45, 5}, 40);
+  EXPECT_LT((m.players[2].pos - mark).R(), 1.0);
+  // A loose ball the defender reaches first: every style goes for it.
+  for (DefenderStyle style : {DefenderStyle::kGuard, DefenderStyle::kMark}) {
+    sim::WorldState w = Scene(p, {0, 10}, {0, -10}, {{10.0, 0.0}}, {20.0, 3.0});
+    sim::Command cmds[3];
+    AttackOutcome o = AttackOutcome::kRunning;
+    for (int t = 0; t < 200 && o == AttackOutcome::kRunning; ++t) {
+      cmds[2] = DefenderCommand(p, s, w, 2, style);
+      o = ClassifyCycle(p, s, w, sim::Step(p, &w, std::span<const sim::Command>(cmds, 3)));
+    }
+    EXPECT_EQ(o, AttackOutcome::kLost) << DefenderStyleName(style);
+  }
+}
+
 // A policy that plays a fixed script of moves (observation frame), then waits / holds.
 class MovesScript : public AttackPolicy {
  public:

@@ -312,21 +312,34 @@ TEST(AttackBench, RowsArePairedAndIdenticalForAnyThreadCount) {
   const std::vector<AttackBenchRow> one = RunAttackBenchmark(s, &notes);
   s.threads = 2;
   const std::vector<AttackBenchRow> two = RunAttackBenchmark(s, &notes);
-  ASSERT_EQ(one.size(), 2u);  // the baselines only: no tactic nets in that directory
-  EXPECT_EQ(one[0].policy, "greedy");
-  EXPECT_EQ(one[1].policy, "script");
-  EXPECT_EQ(one[0].summary, two[0].summary);
-  EXPECT_EQ(one[1].summary, two[1].summary);
-  // The script is paired against greedy like every other row.
-  EXPECT_EQ(one[1].only_policy + one[0].summary.successes - one[1].only_greedy,
-            one[1].summary.successes);
+  // The baselines only (no tactic nets in that directory), against each defender style.
+  ASSERT_EQ(one.size(), 9u);
+  ASSERT_EQ(two.size(), 9u);
+  const char* styles[] = {"chase", "guard", "mark"};
+  const char* policies[] = {"greedy", "script", "rules"};
+  for (size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(one[i].defenders, styles[i / 3]);
+    EXPECT_EQ(one[i].policy, policies[i % 3]);
+    EXPECT_EQ(one[i].summary, two[i].summary) << i;
+    // Every row is paired against greedy under the same defenders.
+    if (i % 3 != 0) {
+      EXPECT_EQ(one[i].only_policy + one[i - i % 3].summary.successes - one[i].only_greedy,
+                one[i].summary.successes);
+    }
+  }
+  // Other defenders play other episodes.
+  EXPECT_FALSE(one[0].summary == one[3].summary && one[0].summary == one[6].summary);
   const nlohmann::ordered_json j = report::RowJson(ResultRow(one[0]));
-  for (const char* key : {"task", "policy", "n", "successes", "rate", "ci95", "mean_cycles",
-                          "p_mcnemar", "paper_rate"}) {
+  for (const char* key : {"task", "defenders", "policy", "n", "successes", "rate", "ci95",
+                          "mean_cycles", "p_mcnemar", "paper_rate"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["paper_rate"], 0.10);
+  EXPECT_TRUE(report::RowJson(ResultRow(one[3]))["paper_rate"].is_null());
   EXPECT_FALSE(notes.empty());
+  s.defenders = {"chase", "zonal"};
+  EXPECT_THROW(RunAttackBenchmark(s, &notes), std::invalid_argument);
+  s.defenders = {"chase"};
   s.allow_missing = false;
   EXPECT_THROW(RunAttackBenchmark(s, &notes), rl::FileError);
   std::filesystem::remove_all(s.nets_dir);
