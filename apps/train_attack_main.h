@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "apps/cli.h"
+#include "tactics/attack_learner.h"
 #include "tactics/attack_train.h"
 
 namespace stormer::apps {
@@ -30,7 +31,16 @@ inline int TrainAttackMain(int argc, char** argv, const char* program, const std
   TableFlags<S> flags(app, table, settings, skip);
   bool quiet = false;
   app.add_flag("--quiet", quiet, "print errors only");
+  bool list_learners = false;
+  app.add_flag("--list-learners", list_learners,
+               "print the learners of the table, one per line, and exit");
   if (const int code = ParseOrExit(app, argc, argv, program); code >= 0) return code;
+  if (list_learners) {
+    for (const tactics::AttackLearnerDef& d : tactics::AttackLearners()) {
+      std::printf("%s\n", d.name.c_str());
+    }
+    return 0;
+  }
   return GuardedRun(program, [&]() {
     flags.Apply(&settings);
     const S shown = tactics::ResolveAttackTrainSettings(settings);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up (Debian packages), builds Release into build/, then runs the main job: the benchmark
-# of the 2v1 / 2v2 attack (greedy, script, PPQ and the learned policies on the nets shipped in
-# data/nets/, paired held-out episodes, Wilson intervals, McNemar p against greedy, the paper's
+# of the 2v1 / 2v2 attack (greedy, script, rules, PPQ and the learned policies on the nets shipped in
+# data/nets/, paired held-out episodes, Wilson intervals, McNemar p against greedy and the best
+# baseline, robustness rows against other defenders, the paper's
 # figures), which also writes a few episodes per policy as .rcg logs to build/rcg/, and a short
 # demo episode written as a .rcg game log (build/demo.rcg).
 set -euo pipefail

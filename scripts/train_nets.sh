@@ -35,15 +35,17 @@ done
 rm -f "$out"/*.ckpt
 
 # The attack (v19 only: the task was calibrated under v19), for 2v1, 2v2 and 3v2. Each learner
-# with seeds 1, 2, 3; the shipped file is the seed whose best curve point has the highest
-# progress-set rate (column successes of the CSV; ties: the lower seed). NFQ runs 6000 episodes
-# (fits are its cost).
+# of the table (train-attack --list-learners) with seeds 1, 2, 3; the shipped file is the seed
+# whose best curve point has the highest progress-set rate (column successes of the CSV; ties:
+# the lower seed). The online learners run 40000 episodes in 2v1 / 2v2 and 20000 in 3v2; NFQ
+# 6000 (fits are its cost).
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for task in 2v1 2v2 3v2; do
   "$bin/train-ppq" --task "$task" --seed 1 --threads "$threads" --out "$out/ppq-$task-v19.net"
-  for learner in iql optimistic nfq; do
-    extra=()
+  for learner in $("$bin/train-attack" --list-learners); do
+    extra=(--episodes 40000)
+    [ "$task" = 3v2 ] && extra=(--episodes 20000)
     [ "$learner" = nfq ] && extra=(--episodes 6000)
     best=""
     best_goals=-1

@@ -1,7 +1,9 @@
-// Golden results of the 2v1 and 2v2 attack, recorded before the attack layer was generalised to
-// N attackers against M defenders (tests/tactics/golden/attack_rows.json): the benchmark rows of
-// every policy on the shipped nets, and fingerprints of the nets that short training runs of every
-// learner and of PPQ write. A refactor of the tactics must leave all of them unchanged.
+// Golden results of the 2v1 and 2v2 attack (tests/tactics/golden/attack_rows.json), recorded
+// when the full-speed task was frozen and its nets were trained: the benchmark rows of every
+// policy on the shipped nets (300 episodes of set 1, the task's defenders), and fingerprints of
+// the nets that short training runs of every learner and of PPQ write. A refactor of the tactics
+// (the server client, the Python API, ...) must leave all of them unchanged; a change of the task
+// changes them, with every shipped tactic net.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -13,6 +15,7 @@
 #include "librl/binary_io.h"
 #include "librl/net_file.h"
 #include "tactics/attack_bench.h"
+#include "tactics/attack_learner.h"
 #include "tactics/attack_train.h"
 #include "tactics/ppq_train.h"
 #include "tests/librl/temp_path.h"
@@ -44,12 +47,13 @@ std::string NetsFingerprint(const std::string& path) {
   return hex;
 }
 
-TEST(AttackGoldenTest, BenchmarkRowsAreThoseRecordedBeforeTheGeneralisation) {
+TEST(AttackGoldenTest, BenchmarkRowsAreTheRecordedOnes) {
   const nlohmann::json golden = Golden();
   AttackBenchSettings s;
   s.tasks = {"2v1", "2v2"};
   s.episodes = 300;
   s.rcg_dir = "";
+  s.defenders = {"chase"};
   std::vector<std::string> notes;
   const std::vector<AttackBenchRow> rows = RunAttackBenchmark(s, &notes);
   // Every golden row, in its order among the rows (rows of policies added since may come
@@ -88,13 +92,14 @@ AttackTrainSettings Short(const std::string& task, const std::string& learner,
   return s;
 }
 
-TEST(AttackGoldenTest, ShortTrainingRunsWriteTheNetsRecordedBeforeTheGeneralisation) {
+TEST(AttackGoldenTest, ShortTrainingRunsWriteTheRecordedNets) {
   const nlohmann::json golden = Golden()["training"];
   const std::string dir = rl::testing::TempPath("tactics", "attack_golden");
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   for (const std::string task : {"2v1", "2v2"}) {
-    for (const std::string learner : {"iql", "optimistic", "nfq"}) {
+    for (const AttackLearnerDef& def : AttackLearners()) {
+      const std::string& learner = def.name;
       const AttackTrainSettings s = Short(task, learner, dir);
       TrainAttack(s);
       EXPECT_EQ(NetsFingerprint(s.out), golden.value(task + "/" + learner, ""))

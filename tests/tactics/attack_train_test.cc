@@ -182,7 +182,14 @@ TEST(AttackTrainCheckpointTest, NonFiniteOrOutOfRangeNumbersAreRefusedOnResume) 
   std::filesystem::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Learners, AttackTrainTest, ::testing::Values("iql", "optimistic", "nfq"));
+// Every learner of the table.
+std::vector<std::string> LearnerNames() {
+  std::vector<std::string> names;
+  for (const AttackLearnerDef& d : AttackLearners()) names.push_back(d.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Learners, AttackTrainTest, ::testing::ValuesIn(LearnerNames()));
 
 TEST(AttackTrain, TheNetFileHoldsBothAgentsAndLoadsForItsTaskOnly) {
   const std::string dir = rl::testing::TempPath("tactics", "attack_train_file");
@@ -264,7 +271,7 @@ TEST(AttackTrain, ThreeAttackersTrainOneAgentPerAttacker) {
   const AttackEnv env = MakeAttackEnv("3v2", "v19", "");
   const AttackFeatureMap map(env.params, env.settings, env.rules);
   EXPECT_EQ(map.NumActions(), 24);
-  for (const std::string learner : {"iql", "optimistic", "nfq"}) {
+  for (const std::string& learner : LearnerNames()) {
     AttackTrainSettings one = Tiny(learner, dir + "/t1");
     one.task = "3v2";
     one.threads = 1;
