@@ -286,6 +286,10 @@ int main(int argc, char** argv) {
                  "--tactics: defender styles, one block of rows each: chase (the task's), guard "
                  "(the goal mouth), mark (the attacker without the ball)")
       ->capture_default_str();
+  app.add_option("--planner", attack.planner_rollouts,
+                 "--tactics: add the rollout planner's reference row with this many rollouts per "
+                 "move (slow: it simulates every move at each decision; 0 = none)")
+      ->capture_default_str();
   app.add_option("--rcg-episodes", attack.rcg_episodes, "--tactics: logged episodes per policy")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();

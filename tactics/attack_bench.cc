@@ -16,6 +16,7 @@
 #include "tactics/attack_env.h"
 #include "tactics/attack_learner.h"
 #include "tactics/attack_policy.h"
+#include "tactics/planner_policy.h"
 #include "tactics/ppq_policy.h"
 
 namespace stormer::tactics {
@@ -31,6 +32,8 @@ struct Candidate {
   std::shared_ptr<AttackFeatureMap> map;
   double progress_rate = -1.0;
   double tolerance = 0.0;
+  int planner_rollouts = 0;  // > 0: the rollout planner (a reference row)
+  std::string planner_base;
 };
 
 PolicyFactory FactoryOf(const AttackEnv& env, const Candidate& c) {
@@ -43,6 +46,11 @@ PolicyFactory FactoryOf(const AttackEnv& env, const Candidate& c) {
   if (c.ppq) {
     return EachAttacker(na,
                         [&env, c](int) { return std::make_unique<PpqPolicy>(env, c.ppq.get()); });
+  }
+  if (c.planner_rollouts > 0) {
+    return EachAttacker(na, [&env, c](int) {
+      return std::make_unique<PlannerPolicy>(env, c.planner_base, c.planner_rollouts);
+    });
   }
   const AttackBaselineDef* b = c.baseline;
   return EachAttacker(na, [&env, b](int) { return b->make(env); });
@@ -126,6 +134,10 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
                                                std::vector<std::string>* notes) {
   std::vector<AttackBenchRow> rows;
   CheckTaskList(s.tasks);
+  if (s.planner_rollouts < 0) throw std::invalid_argument("--planner: rollouts must be >= 0");
+  if (s.planner_rollouts > 0 && FindAttackBaseline(s.planner_base) == nullptr) {
+    throw std::invalid_argument("planner base '" + rl::Clip(s.planner_base) + "': not a baseline");
+  }
   if (s.defenders.empty()) throw std::invalid_argument("--defenders: no style given (e.g. chase)");
   for (const std::string& d : s.defenders) {
     try {
@@ -217,10 +229,10 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
         row.mean_passes = r.mean_passes;
         row.seconds = r.seconds;
         const std::vector<bool> goals = r.Goals();
-        const bool baseline = c.q == nullptr;
+        const bool baseline = c.q == nullptr && c.planner_rollouts == 0;
         if (baseline) {
           baseline_goals.emplace_back(name, goals);
-        } else {
+        } else if (c.q != nullptr) {
           int best_goals = -1;
           for (const auto& [b, g] : baseline_goals) {
             const rl::McNemarResult m = rl::McNemar(goals, g);
@@ -252,6 +264,15 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
       std::vector<std::pair<const Candidate*, AttackEvalResult>> learner_results;
       for (const Candidate& c : learners) {
         learner_results.emplace_back(&c, EvaluateAttack(style_env, FactoryOf(style_env, c), e));
+      }
+      if (s.planner_rollouts > 0) {
+        Candidate planner;
+        planner.policy = "planner";
+        planner.source =
+            "rollouts=" + std::to_string(s.planner_rollouts) + " base=" + s.planner_base;
+        planner.planner_rollouts = s.planner_rollouts;
+        planner.planner_base = s.planner_base;
+        add_row(planner, EvaluateAttack(style_env, FactoryOf(style_env, planner), e), "planner");
       }
       if (best != nullptr) {
         for (const auto& [c, r] : learner_results) {

@@ -41,6 +41,11 @@ struct AttackBenchSettings {
   /// The defenders' styles, one block of rows each (DefenderStyle): the task's (chase) first,
   /// then the robustness rows against defenders no policy trained with.
   std::vector<std::string> defenders = {"chase", "guard", "mark"};
+  /// The rollout planner's row (planner_policy.h: a reference, not a baseline; it reads the
+  /// simulator at decision time): its rollouts per move, 0 = no row (the default: it costs
+  /// about 14 x rollouts episodes per decision).
+  int planner_rollouts = 0;
+  std::string planner_base = "rules";
 };
 
 /// One row.

@@ -117,4 +117,11 @@ const std::vector<AttackBaselineDef>& AttackBaselines() {
   return baselines;
 }
 
+const AttackBaselineDef* FindAttackBaseline(const std::string& name) {
+  for (const AttackBaselineDef& b : AttackBaselines()) {
+    if (b.name == name) return &b;
+  }
+  return nullptr;
+}
+
 }  // namespace stormer::tactics

@@ -123,6 +123,8 @@ struct AttackBaselineDef {
 };
 /// The hand-coded baselines: greedy, script, rules.
 const std::vector<AttackBaselineDef>& AttackBaselines();
+/// The baseline named `name`, or nullptr.
+const AttackBaselineDef* FindAttackBaseline(const std::string& name);
 
 /// The learned policy: greedy (epsilon = 0) or epsilon-greedy over one attacker's Q nets, with
 /// the coordination tie-break (keep the previous move when its Q is within `tolerance` of the

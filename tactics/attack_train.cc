@@ -42,11 +42,33 @@ std::string WithExtension(const std::string& path, const std::string& ext) {
   return path + ext;
 }
 
-double Epsilon(const S& s, int64_t episode) {
-  if (s.episodes <= 1) return s.epsilon_end;
+// Linear from `start` at the first episode to `end` at the last.
+double Schedule(const S& s, int64_t episode, double start, double end) {
+  if (s.episodes <= 1) return end;
   const double f = static_cast<double>(episode) / static_cast<double>(s.episodes - 1);
-  return s.epsilon_start + (s.epsilon_end - s.epsilon_start) * std::min(1.0, f);
+  return start + (end - start) * std::min(1.0, f);
 }
+
+double Epsilon(const S& s, int64_t episode) {
+  return Schedule(s, episode, s.epsilon_start, s.epsilon_end);
+}
+
+// The behaviour of a training episode: the teacher's move with probability `share` (one draw
+// from the exploration stream per decision, none without a teacher), else the learner's own.
+class TeacherMix : public AttackPolicy {
+ public:
+  TeacherMix(AttackPolicy* own, std::unique_ptr<AttackPolicy> teacher, double share)
+      : own_(own), teacher_(std::move(teacher)), share_(share) {}
+  int Choose(const AttackDecision& d, rl::Rng* rng) override {
+    if (teacher_ && rng->Uniform() < share_) return teacher_->Choose(d, rng);
+    return own_->Choose(d, rng);
+  }
+
+ private:
+  AttackPolicy* own_;
+  std::unique_ptr<AttackPolicy> teacher_;
+  double share_;
+};
 
 // The knob `key` of the run's learner, or null if that learner has none.
 const rl::Setting<LearnerKnobs>* KnobOf(const std::string& learner, const std::string& key) {
@@ -130,6 +152,29 @@ rl::SettingsTable<S> AttackTrainTable() {
   t.push_back(rl::NumberSetting<S, double>("epsilon_end", "--epsilon-end",
                                            "exploration at the last episode", kAll, &S::epsilon_end,
                                            0.0, 1.0));
+  {
+    rl::Setting<S> e = rl::TextSetting<S>(
+        "teacher", "--teacher", "baseline whose moves training episodes mix in (\"\": none)", kAll,
+        &S::teacher, {}, true);
+    auto set = e.set;
+    e.set = [set](S* s, const std::string& text) {
+      if (!text.empty() && FindAttackBaseline(text) == nullptr) {
+        std::string names;
+        for (const AttackBaselineDef& b : AttackBaselines()) {
+          names += (names.empty() ? "" : ", ") + b.name;
+        }
+        throw rl::SettingError("teacher '" + rl::Clip(text) + "': one of " + names);
+      }
+      set(s, text);
+    };
+    t.push_back(std::move(e));
+  }
+  t.push_back(rl::NumberSetting<S, double>("teacher_start", "--teacher-start",
+                                           "teacher's share of the moves at the first episode",
+                                           kAll, &S::teacher_start, 0.0, 1.0));
+  t.push_back(rl::NumberSetting<S, double>("teacher_end", "--teacher-end",
+                                           "teacher's share of the moves at the last episode", kAll,
+                                           &S::teacher_end, 0.0, 1.0));
   {
     rl::Setting<S> e = rl::TextSetting<S>("hidden", "--hidden", "hidden layer sizes, e.g. 16", kAll,
                                           &S::hidden, {}, true);
@@ -261,7 +306,19 @@ class AttackTrainer {
           std::vector<AttackPolicy*> pointers;
           policies.reserve(static_cast<size_t>(na));
           for (int i = 0; i < na; ++i) policies.emplace_back(&nets_[i], eps, tolerance_);
-          for (QPolicy& p : policies) pointers.push_back(&p);
+          std::vector<TeacherMix> mixed;
+          mixed.reserve(static_cast<size_t>(na));
+          const AttackBaselineDef* teacher =
+              s_.teacher.empty() ? nullptr : FindAttackBaseline(s_.teacher);
+          const double share = Schedule(s_, e, s_.teacher_start, s_.teacher_end);
+          for (QPolicy& p : policies) {
+            if (teacher == nullptr) {
+              pointers.push_back(&p);
+            } else {
+              mixed.emplace_back(&p, teacher->make(env_), share);
+            }
+          }
+          for (TeacherMix& m : mixed) pointers.push_back(&m);
           rl::Rng explore(rl::DeriveSeed(s_.seed, static_cast<uint64_t>(e), kExploreStream));
           EpisodeOptions options;
           options.record = true;

@@ -52,6 +52,14 @@ struct AttackTrainSettings {
   int batch = 50;            // episodes per round (played with frozen nets)
   double epsilon_start = 0.1;
   double epsilon_end = 0.02;
+  // A teacher: at each decision of a training episode, with a probability falling linearly from
+  // teacher_start to teacher_end over the run, the attacker plays the move of this baseline
+  // (AttackBaselines(), e.g. "rules") instead of its own epsilon-greedy one; Q-learning is
+  // off-policy, so the learner learns the values of its greedy policy from the teacher's play.
+  // "" = none.
+  std::string teacher;
+  double teacher_start = 0.5;
+  double teacher_end = 0.0;
   std::string hidden = "16";  // hidden layer sizes, comma-separated
   double init_range = 0.1;    // initial weights uniform in [-this, this]
   int eval_every = 2000;      // episodes between learning-curve points
