@@ -18,8 +18,10 @@
 // - Without the ball (no nets, METHODS §6's list as a rule): intercept if this attacker reaches
 //   the ball first (ReachesBallFirst, as greedy), else go towards the goal while farther than
 //   go_goal_distance from the goal centre, else wait.
-// - The threshold is chosen from {0.8, 0.85, 0.9, 0.95, 0.98} by the scoring rate on the
-//   progress set (held-out set 0), never on the benchmark set, and stored in the net file.
+// - The threshold is chosen from {0.1, 0.2, ..., 0.7, 0.8, 0.85, 0.9, 0.95, 0.98} by the scoring
+//   rate on the progress set (held-out set 0), never on the benchmark set, and stored in the net
+//   file. (Against the slowed defenders of the first task the grid was 0.8-0.98; against
+//   full-speed defenders a shot rarely has P >= 0.8, and the best threshold is 0.1-0.3.)
 #pragma once
 
 #include <string>

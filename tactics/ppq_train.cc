@@ -24,7 +24,7 @@ namespace {
 constexpr uint64_t kSituationStream = 0x99A1;
 constexpr uint64_t kExploreStream = 0x99A2;
 constexpr uint64_t kInitStream = 0x99A3;
-const double kThresholds[] = {0.8, 0.85, 0.9, 0.95, 0.98};
+const double kThresholds[] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 0.98};
 
 // Greedy, with a random legal move with probability `explore` (situation episodes).
 class ExplorePolicy : public AttackPolicy {
