@@ -214,7 +214,7 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
       style_env.defenders = ParseDefenderStyle(style_name);
       const bool main_rows = style_env.defenders == DefenderStyle::kChase;
       std::vector<bool> greedy_goals;
-      // The baselines' goals in this block (greedy, script, rules, ppq), best first by rate.
+      // The baselines' goals in this block (greedy, script, rules, ppq), in row order.
       std::vector<std::pair<std::string, std::vector<bool>>> baseline_goals;
       auto add_row = [&](const Candidate& c, const AttackEvalResult& r, const std::string& name) {
         AttackBenchRow row;

@@ -70,6 +70,15 @@ class TeacherMix : public AttackPolicy {
   double share_;
 };
 
+// Refuses a teacher that is not "" or a baseline.
+void CheckTeacher(const std::string& teacher) {
+  if (teacher.empty() || FindAttackBaseline(teacher) != nullptr) return;
+  std::string names;
+  for (const AttackBaselineDef& b : AttackBaselines())
+    names += (names.empty() ? "" : ", ") + b.name;
+  throw rl::SettingError("teacher '" + rl::Clip(teacher) + "': \"\" or one of " + names);
+}
+
 // The knob `key` of the run's learner, or null if that learner has none.
 const rl::Setting<LearnerKnobs>* KnobOf(const std::string& learner, const std::string& key) {
   for (const AttackLearnerDef& d : AttackLearners()) {
@@ -158,13 +167,7 @@ rl::SettingsTable<S> AttackTrainTable() {
         &S::teacher, {}, true);
     auto set = e.set;
     e.set = [set](S* s, const std::string& text) {
-      if (!text.empty() && FindAttackBaseline(text) == nullptr) {
-        std::string names;
-        for (const AttackBaselineDef& b : AttackBaselines()) {
-          names += (names.empty() ? "" : ", ") + b.name;
-        }
-        throw rl::SettingError("teacher '" + rl::Clip(text) + "': one of " + names);
-      }
+      CheckTeacher(text);
       set(s, text);
     };
     t.push_back(std::move(e));
@@ -214,6 +217,7 @@ rl::SettingsTable<S> AttackTrainTable() {
 AttackTrainSettings ResolveAttackTrainSettings(const AttackTrainSettings& in) {
   S s = in;
   skills::ParseHidden(s.hidden);
+  CheckTeacher(s.teacher);
   try {
     FindAttackTask(s.task);
   } catch (const std::invalid_argument&) {

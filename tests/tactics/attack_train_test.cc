@@ -191,6 +191,33 @@ std::vector<std::string> LearnerNames() {
 
 INSTANTIATE_TEST_SUITE_P(Learners, AttackTrainTest, ::testing::ValuesIn(LearnerNames()));
 
+// A teacher's moves change what is learned, identically for any thread count; an unknown
+// teacher is refused before any work.
+TEST(AttackTrain, ATeacherChangesTheRunAndStaysDeterministic) {
+  const std::string dir = rl::testing::TempPath("tactics", "attack_train_teacher");
+  for (const char* sub : {"/plain", "/t1", "/t2"}) std::filesystem::create_directories(dir + sub);
+  const AttackTrainSettings plain = Tiny("iql", dir + "/plain");
+  AttackTrainSettings one = Tiny("iql", dir + "/t1");
+  one.teacher = "rules";
+  one.teacher_start = 0.8;
+  one.threads = 1;
+  AttackTrainSettings two = one;
+  two.out = dir + "/t2/iql.net";
+  two.threads = 2;
+  TrainAttack(plain);
+  TrainAttack(one);
+  TrainAttack(two);
+  EXPECT_EQ(NetsOf(one.out), NetsOf(two.out));
+  EXPECT_NE(NetsOf(one.out), NetsOf(plain.out));
+  EXPECT_EQ(rl::LoadNetFile(one.out).Metadata("teacher"), "rules");
+  AttackTrainSettings bad = Tiny("iql", dir + "/plain");
+  bad.teacher = "oracle";
+  bad.out = dir + "/plain/bad.net";
+  EXPECT_THROW(TrainAttack(bad), std::exception);
+  EXPECT_FALSE(std::filesystem::exists(bad.out));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(AttackTrain, TheNetFileHoldsBothAgentsAndLoadsForItsTaskOnly) {
   const std::string dir = rl::testing::TempPath("tactics", "attack_train_file");
   std::filesystem::create_directories(dir);
