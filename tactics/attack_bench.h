@@ -1,18 +1,22 @@
 // The tactics benchmark, the project's main job: for each attack task (2v1 and 2v2 by default,
-// any of the task table with --tasks), every policy on the same fixed
-// evaluation episodes (held-out set `test_set`, seeds disjoint from training): scoring rate with
-// n and its Wilson 95 % interval, mean cycles to a goal, the exact McNemar p-value of the policy
-// against greedy (paired by episode), and the paper's figure beside ours.
+// any of the task table with --tasks) and each defender style (chase, the task's; guard and
+// mark, the robustness rows: DefenderStyle), every policy on the same fixed evaluation episodes
+// (held-out set `test_set`, seeds disjoint from training): scoring rate with n and its Wilson
+// 95 % interval, mean cycles to a goal, the exact McNemar p-value of the policy against greedy
+// and, for the learners, against every baseline (paired by episode), and the paper's figure
+// beside ours (chase rows only).
 //
 // Policies (rows, in this order): the hand-coded baselines of AttackBaselines() (greedy, METHODS.md
-// §3.6; script: pass at once, then shoot); ppq (§6, the shipped success nets
-// data/nets/ppq-<task>-<preset>.net); learned, the best shipped learner; then one row per learner
-// (iql, optimistic, nfq: data/nets/tactic-<task>-<learner>-<preset>.net). "learned" is chosen by
-// the progress-set rate recorded in the net files (held-out set 0), never by the benchmark set,
-// and repeats that learner's row under its name.
+// §3.6; script: pass at once, then shoot; rules: action-chain rules); ppq (§6, the shipped
+// success nets data/nets/ppq-<task>-<preset>.net); with planner_rollouts > 0 the rollout
+// planner's reference row (planner_policy.h); learned, the best shipped learner; then one row
+// per learner of the table (data/nets/tactic-<task>-<learner>-<preset>.net). "learned" is chosen
+// by the progress-set rate recorded in the net files (held-out set 0), never by the benchmark
+// set, and repeats that learner's row under its name.
 //
 // It also writes a few episodes per policy as .rcg logs (rcg_dir/<task>-<policy>-<i>.rcg, with a
-// message at every decision) so that the play can be watched in rcssmonitor or soccerwindow2.
+// message at every decision; chase rows only) so that the play can be watched in rcssmonitor or
+// soccerwindow2.
 #pragma once
 
 #include <cstdint>

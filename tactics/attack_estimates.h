@@ -5,9 +5,13 @@
 //
 // Everything is in the observation frame (attack_observation.h: the goal centre at the origin,
 // the field in +x) and uses only the observation: every runner is of the default type at full
-// power, taken to face the ball (the observation has no defender body; this errs on the
-// defenders' side), and a kicked ball leaves `kick_delay` cycles after the decision (the kick
-// skill needs about two kicks to reach a shot's speed), the runners running meanwhile.
+// power; a defender's body is taken to face the ball (the observation has none, and the
+// defenders chase the ball), so a ball leaving more than turn_threshold_deg off that line costs
+// it a turn cycle; a teammate's body is its observed one. A kicked ball leaves `kick_delay`
+// cycles after the decision, the defenders running at the ball meanwhile (frozen at 0: the
+// value where greedy scores most, README "Calibration"; the learned kick really needs 3-4
+// kicks for a shot, but the defenders' pursuit also loses time to turns that this model does
+// not count).
 #pragma once
 
 #include <Eigen/Core>

@@ -78,11 +78,11 @@ struct AttackLearnerDef {
   std::function<std::unique_ptr<AttackLearner>(const LearnerKnobs&, const LearnerContext&)> make;
 };
 
-/// The learners: iql, optimistic, nfq.
+/// The learners: iql, optimistic, nfq, lambda.
 const std::vector<AttackLearnerDef>& AttackLearners();
 /// The entry named `name`; throws std::invalid_argument "learner 'x': one of iql, ...".
 const AttackLearnerDef& FindAttackLearner(const std::string& name);
-/// "iql, optimistic, nfq".
+/// "iql, optimistic, nfq, lambda".
 std::string AttackLearnerNames();
 
 /// Lifts a learner's typed knob table (over its struct K with defaults `defaults`) to the text

@@ -2,9 +2,9 @@
 // its own per-move Q nets (23 in 2v1 / 2v2), learning from the same costs without seeing each
 // other's choices.
 //
-// The learners are a table (attack_learner.h: iql, optimistic, nfq); each attacker has its own.
-// Exploration: epsilon-greedy, epsilon falling linearly from epsilon_start to epsilon_end over
-// the run's episodes.
+// The learners are a table (attack_learner.h: iql, optimistic, nfq, lambda); each attacker has
+// its own. Exploration: epsilon-greedy, epsilon falling linearly from epsilon_start to
+// epsilon_end over the run's episodes; with a teacher, a share of the moves is the teacher's.
 //
 // Data flow per round: `batch` training episodes (TrainingAttackStart(seed, e)) are played in
 // parallel with the nets frozen, each with its own exploration stream; their transitions are
