@@ -17,45 +17,37 @@ int SupportAnchor(sim::Vec2 self, sim::Vec2 ball) {
 }
 
 GreedyPolicy::GreedyPolicy(const AttackEnv& env, const GreedyOptions& options)
-    : params_(env.params),
-      rules_(env.rules),
-      moves_(env.moves),
-      layout_(env.settings),
-      options_(options) {}
+    : f_(env), options_(options) {}
 
 int GreedyPolicy::Choose(const AttackDecision& d, rl::Rng*) {
   const Eigen::VectorXd& v = d.obs->v;
   const sim::Vec2 ball = At(v, ObsLayout::Ball());
   const sim::Vec2 self = At(v, ObsLayout::Self());
   if (!d.obs->has_ball) {
-    return ReachesBallFirst(*d.obs, layout_) ? kIntercept : SupportAnchor(self, ball);
+    return ReachesBallFirst(*d.obs, f_.layout) ? kIntercept : SupportAnchor(self, ball);
   }
-  const AttackEstimates est(params_, rules_, layout_, v, options_.model);
+  const AttackEstimates est(f_.params, f_.rules, f_.layout, v, options_.model);
   double clearance = 0.0;
   const int shot = est.BestShot(ball, &clearance);
-  if (clearance > options_.shot_margin) return moves_.Id(MoveKind::kShoot, shot);
-  return moves_.Id(MoveKind::kDribble, DirectionTowardsGoal(self));
+  if (clearance > options_.shot_margin) return f_.moves.Id(MoveKind::kShoot, shot);
+  return f_.moves.Id(MoveKind::kDribble, DirectionTowardsGoal(self));
 }
 
 RulesPolicy::RulesPolicy(const AttackEnv& env, const RulesOptions& options)
-    : params_(env.params),
-      rules_(env.rules),
-      moves_(env.moves),
-      layout_(env.settings),
-      options_(options) {}
+    : f_(env), options_(options) {}
 
 int RulesPolicy::Choose(const AttackDecision& d, rl::Rng*) {
   const Eigen::VectorXd& v = d.obs->v;
-  const AttackEstimates est(params_, rules_, layout_, v, options_.model);
+  const AttackEstimates est(f_.params, f_.rules, f_.layout, v, options_.model);
   const sim::Vec2 ball = est.ball();
   const sim::Vec2 self = est.self();
   const double w = options_.lane_weight;
   if (!d.obs->has_ball) {
-    if (ReachesBallFirst(*d.obs, layout_)) return kIntercept;
+    if (ReachesBallFirst(*d.obs, f_.layout)) return kIntercept;
     int best = kWait;
     double best_score = -1e18;
     for (int k = -1; k < kNumDirections; ++k) {
-      const sim::Vec2 q = k < 0 ? self : self + ObsDirection(k) * rules_.go_distance;
+      const sim::Vec2 q = k < 0 ? self : self + ObsDirection(k) * f_.rules.go_distance;
       double score = est.Placement(q) + w * std::min(est.LaneClearance(ball, q), 8.0);
       if ((q - ball).R() < 6.0 || ObsInsidePitch(q) < 2.0) score -= 10.0;
       if (score > best_score) {
@@ -67,7 +59,7 @@ int RulesPolicy::Choose(const AttackDecision& d, rl::Rng*) {
   }
   double clearance = 0.0;
   const int shot = est.BestShot(ball, &clearance);
-  if (clearance > options_.shot_margin) return moves_.Id(MoveKind::kShoot, shot);
+  if (clearance > options_.shot_margin) return f_.moves.Id(MoveKind::kShoot, shot);
   const double own = est.Placement(ball);
   int best_mate = -1;
   double best_mate_placement = own + options_.pass_gain;
@@ -78,11 +70,11 @@ int RulesPolicy::Choose(const AttackDecision& d, rl::Rng*) {
     best_mate = j;
     best_mate_placement = placement;
   }
-  if (best_mate >= 0) return moves_.Id(MoveKind::kPass, best_mate);
+  if (best_mate >= 0) return f_.moves.Id(MoveKind::kPass, best_mate);
   int best = DirectionTowardsGoal(self);
   double best_score = -1e18;
   for (int k = 0; k < kNumDirections; ++k) {
-    const sim::Vec2 target = self + ObsDirection(k) * rules_.dribble_distance;
+    const sim::Vec2 target = self + ObsDirection(k) * f_.rules.dribble_distance;
     if (ObsInsidePitch(target) < 1.0) continue;
     const double score = est.Placement(target) + w * std::min(est.LaneClearance(self, target), 8.0);
     if (score > best_score) {
@@ -90,7 +82,7 @@ int RulesPolicy::Choose(const AttackDecision& d, rl::Rng*) {
       best = k;
     }
   }
-  return moves_.Id(MoveKind::kDribble, best);
+  return f_.moves.Id(MoveKind::kDribble, best);
 }
 
 ScriptPolicy::ScriptPolicy(const AttackEnv& env) : moves_(env.moves), layout_(env.settings) {}

@@ -46,6 +46,16 @@ class AttackPolicy {
 /// whenever that shot's earliest-reach clearance (AttackEstimates::ShotClearance: no defender
 /// can reach the ball before it crosses the goal line) exceeds `shot_margin`, from any
 /// distance; otherwise it dribbles in the direction nearest the goal bearing.
+/// What the hand-coded policies read of the environment (copies: a policy outlives no env).
+struct PolicyFrame {
+  explicit PolicyFrame(const AttackEnv& env)
+      : params(env.params), rules(env.rules), moves(env.moves), layout(env.settings) {}
+  sim::Params params;
+  MoveRules rules;
+  MoveSet moves;
+  ObsLayout layout;
+};
+
 /// METHODS.md §3.6's greedy: shot_margin 0 (the shot is estimated to score), frozen with the task.
 struct GreedyOptions {
   double shot_margin = 0.0;  // m
@@ -57,10 +67,7 @@ class GreedyPolicy : public AttackPolicy {
   int Choose(const AttackDecision& decision, rl::Rng* rng) override;
 
  private:
-  sim::Params params_;
-  MoveRules rules_;
-  MoveSet moves_;
-  ObsLayout layout_;
+  PolicyFrame f_;
   GreedyOptions options_;
 };
 
@@ -94,10 +101,7 @@ class RulesPolicy : public AttackPolicy {
   int Choose(const AttackDecision& decision, rl::Rng* rng) override;
 
  private:
-  sim::Params params_;
-  MoveRules rules_;
-  MoveSet moves_;
-  ObsLayout layout_;
+  PolicyFrame f_;
   RulesOptions options_;
 };
 
