@@ -108,8 +108,7 @@ double AttackEstimates::Placement(sim::Vec2 from) const {
 AttackEstimates::Pass AttackEstimates::EstimatePass(int j) const {
   const sim::Vec2 to = mates_[j].pos;
   const double d = (to - ball_).R();
-  const double v0 = std::min(rules_->pass_arrival_speed + d * (1.0 - params_->ball_decay),
-                             rules_->kick_speed_max);
+  const double v0 = PassSpeed(*params_, *rules_, d);
   const sim::Vec2 vel = (to - ball_) / std::max(d, 1e-9) * v0;
   Pass p;
   p.receiver =

@@ -83,8 +83,7 @@ const KindRow kKinds[] = {
        const double d = (mate - w.ball.pos).R();
        r->target = mate;
        r->direction = (mate - w.ball.pos).Th();
-       r->speed = std::fmin(c.rules->kick_speed_max,
-                            c.rules->pass_arrival_speed + d * (1.0 - c.params->ball_decay));
+       r->speed = PassSpeed(*c.params, *c.rules, d);
      },
      KickCommand, KickEnded},
     {MoveKind::kShoot, "shoot",
@@ -177,6 +176,11 @@ int MoveSet::Mirror(int id) const {
 }
 
 double DirectionAngle(int k) { return sim::NormalizeAngle(k * (sim::kPi / 4.0)); }
+
+double PassSpeed(const sim::Params& params, const MoveRules& rules, double distance) {
+  return std::fmin(rules.kick_speed_max,
+                   rules.pass_arrival_speed + distance * (1.0 - params.ball_decay));
+}
 
 double ShotAimY(const sim::Params& params, const MoveRules& rules, int shot) {
   const double y = 0.5 * params.goal_width - rules.shot_post_offset;

@@ -113,6 +113,10 @@ struct MoveRules {
 /// observation frame's (0, y).
 double ShotAimY(const sim::Params& params, const MoveRules& rules, int shot);
 
+/// The pass move's departure speed over `distance` m: pass_arrival_speed + distance (1 -
+/// ball_decay), capped at kick_speed_max.
+double PassSpeed(const sim::Params& params, const MoveRules& rules, double distance);
+
 /// The skills' value nets, read from disk once and shared read-only by every thread's skills.
 struct AttackSkillNets {
   skills::KickSkill::Nets kick;
