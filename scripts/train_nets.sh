@@ -38,7 +38,8 @@ rm -f "$out"/*.ckpt
 # of the table (train-attack --list-learners) with seeds 1, 2, 3; the shipped file is the seed
 # whose best curve point has the highest progress-set rate (column successes of the CSV; ties:
 # the lower seed). The online learners run 40000 episodes in 2v1 / 2v2 and 20000 in 3v2; NFQ
-# 6000 (fits are its cost).
+# 6000 (fits are its cost); rollout 4000 (its rollouts are its cost), its episodes played at
+# first with rules' moves, the share falling linearly to none.
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for task in 2v1 2v2 3v2; do
@@ -47,6 +48,7 @@ for task in 2v1 2v2 3v2; do
     extra=(--episodes 40000)
     [ "$task" = 3v2 ] && extra=(--episodes 20000)
     [ "$learner" = nfq ] && extra=(--episodes 6000)
+    [ "$learner" = rollout ] && extra=(--episodes 4000 --teacher rules --teacher-start 1 --teacher-end 0)
     best=""
     best_goals=-1
     for seed in 1 2 3; do

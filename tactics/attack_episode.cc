@@ -23,6 +23,7 @@ AttackEpisodeResult RunAttackEpisode(const AttackEnv& env, AttackSkills* skills,
   const EpisodeHooks* hooks = options.hooks;
   AttackEpisodeResult result;
   result.transitions.resize(static_cast<size_t>(na));
+  result.decision_worlds.resize(static_cast<size_t>(na));
   if (hooks && hooks->on_cycle) hooks->on_cycle(world);
   RunningMove running[kMaxAttackers];
   struct Pending {
@@ -58,7 +59,10 @@ AttackEpisodeResult RunAttackEpisode(const AttackEnv& env, AttackSkills* skills,
       const int field_move = obs.mirrored ? env.moves.Mirror(move) : move;
       running[i] = StartMove(context, world, i, field_move);
       if (hooks && hooks->on_decision) hooks->on_decision(world, i, field_move);
-      if (record) pending[i] = {true, obs.v, move, world.cycle};
+      if (record) {
+        pending[i] = {true, obs.v, move, world.cycle};
+        result.decision_worlds[i].push_back(world);
+      }
       previous[i] = move;
       ++result.decisions;
       if (env.moves.Kind(move) == MoveKind::kPass) ++result.passes;

@@ -8,7 +8,8 @@
 //
 // With `record` on, each attacker's SMDP transitions are kept: (observation where the move
 // started, the move in the observation frame, step_cost x the cycles it ran, and the next
-// decision's observation, or the episode's outcome: kGoal for a goal, kFailure otherwise).
+// decision's observation, or the episode's outcome: kGoal for a goal, kFailure otherwise), and
+// the world each started in (for learners that replay decisions in the simulator).
 #pragma once
 
 #include <functional>
@@ -42,6 +43,9 @@ struct AttackEpisodeResult {
   int decisions = 0;  // moves started by all attackers
   int passes = 0;     // pass moves started
   std::vector<std::vector<rl::SmdpTransition>> transitions;  // per attacker, with record only
+  /// Per attacker, with record only: the world in which each of its transitions started (the
+  /// state before that cycle's step, where it decided), one per transition.
+  std::vector<std::vector<sim::WorldState>> decision_worlds;
 };
 
 /// How an episode is played besides its start and policies.

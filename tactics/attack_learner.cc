@@ -12,13 +12,12 @@ AttackLearnerDef IqlLearnerDef();
 AttackLearnerDef OptimisticLearnerDef();
 AttackLearnerDef NfqLearnerDef();
 AttackLearnerDef LambdaLearnerDef();
+AttackLearnerDef RolloutLearnerDef();
 
 const std::vector<AttackLearnerDef>& AttackLearners() {
   static const std::vector<AttackLearnerDef> learners = {
-      IqlLearnerDef(),
-      OptimisticLearnerDef(),
-      NfqLearnerDef(),
-      LambdaLearnerDef(),
+      IqlLearnerDef(),    OptimisticLearnerDef(), NfqLearnerDef(),
+      LambdaLearnerDef(), RolloutLearnerDef(),
   };
   return learners;
 }

@@ -11,20 +11,24 @@
 // The trainer (attack_train.h) owns the exploration, the rounds and the nets: one QNets per
 // attacker, learned by one AttackLearner each; after every round of episodes (played with frozen
 // nets) it hands each learner its agent's transitions, episode by episode in episode order, then
-// calls EndRound. Learners must be deterministic in what they are given (the run's results are
-// identical for any thread count and across a resume) and save in Save whatever Load needs to
-// continue bit-identically.
+// calls EndRound. A learner may replay the episodes' decisions in the simulator (the context
+// gives it the environment, Learn the world of each decision). Learners must be deterministic in
+// what they are given (the run's results are identical for any thread count and across a
+// resume) and save in Save whatever Load needs to continue bit-identically.
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "librl/binary_io.h"
 #include "librl/settings_table.h"
 #include "librl/smdp_q.h"
+#include "libsim/world_state.h"
+#include "tactics/attack_env.h"
 #include "tactics/attack_observation.h"
 
 namespace stormer::tactics {
@@ -39,6 +43,7 @@ struct LearnerKnobs {
 
 /// What a learner is made with (the run's, the same for every agent but `agent`).
 struct LearnerContext {
+  const AttackEnv* env = nullptr;         // the task (for learners that replay decisions)
   const AttackFeatureMap* map = nullptr;  // the task's features and moves
   std::vector<int> hidden;                // hidden layer sizes of the Q nets
   double init_range = 0.1;                // initial weights in [-this, this]
@@ -51,8 +56,10 @@ struct LearnerContext {
 class AttackLearner {
  public:
   virtual ~AttackLearner() = default;
-  /// Learns from one episode's transitions of its agent (`nets` are that agent's).
-  virtual void Learn(const std::vector<rl::SmdpTransition>& transitions, rl::QNets* nets) = 0;
+  /// Learns from one episode's transitions of its agent (`nets` are that agent's); worlds[k] is
+  /// the world in which transitions[k] started.
+  virtual void Learn(const std::vector<rl::SmdpTransition>& transitions,
+                     std::span<const sim::WorldState> worlds, rl::QNets* nets) = 0;
   /// After each round: `episodes_done` of the run's `episodes` have been learned from.
   virtual void EndRound(int64_t episodes_done, int64_t episodes, rl::QNets* nets) {
     (void)episodes_done;
@@ -78,11 +85,11 @@ struct AttackLearnerDef {
   std::function<std::unique_ptr<AttackLearner>(const LearnerKnobs&, const LearnerContext&)> make;
 };
 
-/// The learners: iql, optimistic, nfq, lambda.
+/// The learners: iql, optimistic, nfq, lambda, rollout.
 const std::vector<AttackLearnerDef>& AttackLearners();
 /// The entry named `name`; throws std::invalid_argument "learner 'x': one of iql, ...".
 const AttackLearnerDef& FindAttackLearner(const std::string& name);
-/// "iql, optimistic, nfq, lambda".
+/// "iql, optimistic, nfq, lambda, rollout".
 std::string AttackLearnerNames();
 
 /// Lifts a learner's typed knob table (over its struct K with defaults `defaults`) to the text

@@ -263,6 +263,7 @@ class AttackTrainer {
       rl::Rng init(rl::DeriveSeed(s.seed, static_cast<uint64_t>(i), kInitStream));
       nets_.push_back(rl::QNets::Make(&map, hidden, s.init_range, &init));
       LearnerContext c;
+      c.env = &env;
       c.map = &map;
       c.hidden = hidden;
       c.init_range = s.init_range;
@@ -340,7 +341,7 @@ class AttackTrainer {
         ++point_episodes_;
         for (int i = 0; i < na; ++i) {
           transitions_ += static_cast<int64_t>(ep.transitions[i].size());
-          learners_[i]->Learn(ep.transitions[i], &nets_[i]);
+          learners_[i]->Learn(ep.transitions[i], ep.decision_worlds[i], &nets_[i]);
         }
       }
       episodes_done_ = end;

@@ -2,8 +2,8 @@
 // its own per-move Q nets (23 in 2v1 / 2v2), learning from the same costs without seeing each
 // other's choices.
 //
-// The learners are a table (attack_learner.h: iql, optimistic, nfq, lambda); each attacker has
-// its own. Exploration: epsilon-greedy, epsilon falling linearly from epsilon_start to
+// The learners are a table (attack_learner.h: iql, optimistic, nfq, lambda, rollout); each attacker
+// has its own. Exploration: epsilon-greedy, epsilon falling linearly from epsilon_start to
 // epsilon_end over the run's episodes; with a teacher, a share of the moves is the teacher's.
 //
 // Data flow per round: `batch` training episodes (TrainingAttackStart(seed, e)) are played in

@@ -23,7 +23,8 @@ rl::SettingsTable<IqlKnobs> IqlTable() {
 class OnlineLearner : public AttackLearner {
  public:
   explicit OnlineLearner(rl::OnlineQSettings settings) : settings_(settings) {}
-  void Learn(const std::vector<rl::SmdpTransition>& transitions, rl::QNets* nets) override {
+  void Learn(const std::vector<rl::SmdpTransition>& transitions, std::span<const sim::WorldState>,
+             rl::QNets* nets) override {
     if (!evaluator_) evaluator_ = std::make_unique<rl::QEvaluator>(nets);
     for (const rl::SmdpTransition& t : transitions) {
       rl::OnlineQUpdate(settings_, t, nets, evaluator_.get());

@@ -35,7 +35,8 @@ rl::SettingsTable<LambdaKnobs> LambdaTable() {
 class LambdaLearner : public AttackLearner {
  public:
   explicit LambdaLearner(const LambdaKnobs& knobs) : knobs_(knobs) {}
-  void Learn(const std::vector<rl::SmdpTransition>& transitions, rl::QNets* nets) override {
+  void Learn(const std::vector<rl::SmdpTransition>& transitions, std::span<const sim::WorldState>,
+             rl::QNets* nets) override {
     if (!evaluator_) evaluator_ = std::make_unique<rl::QEvaluator>(nets);
     const size_t n = transitions.size();
     targets_.assign(n, 0.0);

@@ -42,7 +42,8 @@ class NfqAgent : public AttackLearner {
  public:
   NfqAgent(const NfqKnobs& knobs, const LearnerContext& c)
       : knobs_(knobs), threads_(c.threads), learner_(c.map, Settings(knobs, c), Seed(c)) {}
-  void Learn(const std::vector<rl::SmdpTransition>& transitions, rl::QNets*) override {
+  void Learn(const std::vector<rl::SmdpTransition>& transitions, std::span<const sim::WorldState>,
+             rl::QNets*) override {
     learner_.Add(transitions);
   }
   void EndRound(int64_t episodes_done, int64_t episodes, rl::QNets* nets) override {

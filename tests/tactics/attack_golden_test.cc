@@ -88,6 +88,13 @@ AttackTrainSettings Short(const std::string& task, const std::string& learner,
     s.knobs.Set("nfq_every", "40");
     s.knobs.Set("nfq_epochs", "10");
   }
+  if (learner == "rollout") {
+    s.knobs.Set("rollouts", "1");
+    s.knobs.Set("ball_every", "8");
+    s.knobs.Set("off_ball_every", "40");
+    s.knobs.Set("fit_every", "40");
+    s.knobs.Set("fit_epochs", "10");
+  }
   s.out = dir + "/" + task + "-" + learner + ".net";
   return s;
 }

@@ -33,6 +33,13 @@ AttackTrainSettings Tiny(const std::string& learner, const std::string& dir) {
     s.knobs.Set("nfq_iterations", "1");
     s.knobs.Set("nfq_epochs", "15");
   }
+  if (learner == "rollout") {  // a few states, one rollout each
+    s.knobs.Set("rollouts", "1");
+    s.knobs.Set("ball_every", "6");
+    s.knobs.Set("off_ball_every", "30");
+    s.knobs.Set("fit_every", "20");
+    s.knobs.Set("fit_epochs", "10");
+  }
   s.out = dir + "/" + learner + ".net";
   return s;
 }
