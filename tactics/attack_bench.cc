@@ -27,11 +27,10 @@ struct Candidate {
   std::string policy;
   std::string source;
   const AttackBaselineDef* baseline = nullptr;
-  std::shared_ptr<AttackNets> q;
+  std::shared_ptr<LearnedNets> q;
   std::shared_ptr<PpqNets> ppq;
   std::shared_ptr<AttackFeatureMap> map;
   double progress_rate = -1.0;
-  double tolerance = 0.0;
   int planner_rollouts = 0;  // > 0: the rollout planner (a reference row)
   std::string planner_base;
 };
@@ -39,9 +38,7 @@ struct Candidate {
 PolicyFactory FactoryOf(const AttackEnv& env, const Candidate& c) {
   const int na = env.num_attackers();
   if (c.q) {
-    return EachAttacker(na, [c](int i) {
-      return std::make_unique<QPolicy>(&c.q->agents[static_cast<size_t>(i)], 0.0, c.tolerance);
-    });
+    return EachAttacker(na, [c](int i) { return c.q->Policy(i); });
   }
   if (c.ppq) {
     return EachAttacker(na,
@@ -184,20 +181,8 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
       c.policy = learner.name;
       c.source = path;
       c.map = map;
-      c.q = std::make_shared<AttackNets>(LoadAttackNets(path, env, map.get(), learner.name));
-      try {
-        c.progress_rate =
-            rl::ParseSettingNumber<double>(c.q->file.Metadata("progress_rate", "-1"), -1.0, 1.0);
-        // The learner's policy with the knobs it was trained with (its tie-break).
-        LearnerKnobs knobs;
-        for (const rl::Setting<LearnerKnobs>& k : learner.knobs) {
-          const std::string v = c.q->file.Metadata(k.key);
-          if (!v.empty()) k.set(&knobs, v);
-        }
-        c.tolerance = learner.tolerance(knobs);
-      } catch (const rl::SettingError& err) {
-        throw rl::FileError(path, std::string("metadata: ") + err.what());
-      }
+      c.q = std::make_shared<LearnedNets>(LoadLearnedNets(path, env, map.get(), learner.name));
+      c.progress_rate = c.q->progress_rate;
       learners.push_back(std::move(c));
     }
     // "learned": the learner with the best progress-set rate (ties: the first listed).

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "libio/files.h"
+#include "librl/net_file.h"
 
 namespace stormer::tactics {
 
@@ -43,6 +44,42 @@ void LearnerKnobs::Set(const std::string& key, const std::string& text) {
     }
   }
   values.emplace_back(key, text);
+}
+
+std::unique_ptr<AttackPolicy> LearnedNets::Policy(int i) const {
+  return std::make_unique<QPolicy>(&q.agents.at(static_cast<size_t>(i)), 0.0, tolerance);
+}
+
+LearnedNets LoadLearnedNets(const std::string& path, const AttackEnv& env,
+                            const rl::QFeatureMap* map, const std::string& learner) {
+  std::string name = learner;
+  if (name.empty()) {
+    name = rl::LoadNetFile(path).Metadata("learner");
+    bool known = false;
+    for (const AttackLearnerDef& d : AttackLearners()) known = known || d.name == name;
+    if (!known) {
+      throw rl::FileError(
+          path, "nets of learner '" + io::Clip(name) + "', not one of " + AttackLearnerNames());
+    }
+  }
+  const AttackLearnerDef& def = FindAttackLearner(name);
+  LearnedNets out;
+  out.learner = name;
+  out.q = LoadAttackNets(path, env, map, name);
+  try {
+    out.progress_rate =
+        rl::ParseSettingNumber<double>(out.q.file.Metadata("progress_rate", "-1"), -1.0, 1.0);
+    // The learner's policy with the knobs it was trained with (its tie-break).
+    LearnerKnobs knobs;
+    for (const rl::Setting<LearnerKnobs>& k : def.knobs) {
+      const std::string v = out.q.file.Metadata(k.key);
+      if (!v.empty()) k.set(&knobs, v);
+    }
+    out.tolerance = def.tolerance(knobs);
+  } catch (const rl::SettingError& err) {
+    throw rl::FileError(path, std::string("metadata: ") + err.what());
+  }
+  return out;
 }
 
 }  // namespace stormer::tactics

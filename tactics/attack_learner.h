@@ -30,6 +30,7 @@
 #include "libsim/world_state.h"
 #include "tactics/attack_env.h"
 #include "tactics/attack_observation.h"
+#include "tactics/attack_policy.h"
 
 namespace stormer::tactics {
 
@@ -122,6 +123,21 @@ rl::SettingsTable<LearnerKnobs> KnobTable(const rl::SettingsTable<K>& typed, con
   }
   return out;
 }
+
+/// A tactic net file's nets with the greedy policy they were trained for: the learner read from
+/// the file (checked to be `learner` when that is not empty, else any of the table), its
+/// tie-break from the knobs it was trained with, and the file's progress-set rate (-1 if it has
+/// none). Throws rl::FileError naming the file.
+struct LearnedNets {
+  std::string learner;
+  AttackNets q;
+  double tolerance = 0.0;
+  double progress_rate = -1.0;
+  /// The greedy policy of attacker `i` (reads `q`, which must outlive it).
+  std::unique_ptr<AttackPolicy> Policy(int i) const;
+};
+LearnedNets LoadLearnedNets(const std::string& path, const AttackEnv& env,
+                            const rl::QFeatureMap* map, const std::string& learner = "");
 
 /// The typed knobs of a learner from the text form (defaults for unset keys).
 template <typename K>

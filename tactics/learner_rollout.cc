@@ -5,9 +5,10 @@
 // The states are the run's own: the decisions its agent made in the training episodes (every
 // ball_every-th with the ball, every off_ball_every-th without). After each round, from each new
 // state every legal move is played `rollouts` times in the true simulator, the move first and
-// then every attacker playing `base` (a baseline, rules by default) to the episode's end; the
-// move's sample is the mean cost of its rollouts (step_cost x cycles, + 1 unless a goal; clipped
-// to [0, 1]). Rollout k of every move of a state draws the same noise stream, seeded from (run
+// then every attacker playing `base` (a baseline, rules by default, or with `rollout_nets` the
+// greedy policy of a tactic net file, e.g. an earlier rollout run's: the next iteration of policy
+// improvement) to the episode's end; the move's sample is the mean cost of its rollouts
+// (step_cost x cycles, + 1 unless a goal; clipped to [0, 1]). Rollout k of every move of a state draws the same noise stream, seeded from (run
 // seed, agent, state index, k): common random numbers, so that the moves' samples differ by the
 // moves more than by the noise.
 //
@@ -44,6 +45,7 @@ constexpr const char* kStateTag = "rollout-learner-1";
 
 struct RolloutKnobs {
   std::string base = "rules";  // the policy after the move
+  std::string nets;            // or: the greedy policy of this tactic net file
   int rollouts = 2;            // rollouts per state and move
   int ball_every = 1;          // keep every n-th with-ball decision
   int off_ball_every = 4;      // keep every n-th decision without the ball
@@ -60,6 +62,11 @@ rl::SettingsTable<RolloutKnobs> RolloutTable() {
   t.push_back(rl::TextSetting<K>("rollout_base", "--rollout-base",
                                  "rollout: the baseline every attacker plays after the move",
                                  rl::kSettingAll, &K::base, bases));
+  t.push_back(rl::TextSetting<K>(
+      "rollout_nets", "--rollout-nets",
+      "rollout: a tactic net file of the task whose greedy policy every attacker plays after the "
+      "move, instead of rollout_base (the next iteration of policy improvement)",
+      rl::kSettingAll, &K::nets));
   t.push_back(rl::NumberSetting<K, int>("rollouts", "--rollouts",
                                         "rollout: rollouts per state and move", rl::kSettingAll,
                                         &K::rollouts, 1, 1000));
@@ -96,6 +103,9 @@ class RolloutLearner : public AttackLearner {
              rl::DeriveSeed(c.seed, static_cast<uint64_t>(c.agent), kFitStream)) {
     if (env_ == nullptr) throw std::invalid_argument("rollout learner: no environment");
     if (base_ == nullptr) throw std::invalid_argument("rollout learner: no baseline " + knobs.base);
+    if (!knobs.nets.empty()) {
+      base_nets_ = std::make_shared<LearnedNets>(LoadLearnedNets(knobs.nets, *env_, c.map));
+    }
     skills_.resize(static_cast<size_t>(threads_));
     for (auto& s : skills_) s = env_->MakeSkills();
   }
@@ -158,6 +168,15 @@ class RolloutLearner : public AttackLearner {
     return s;
   }
 
+  // Fresh base policies, one per attacker.
+  AttackPolicies Base() const {
+    AttackPolicies p;
+    for (int a = 0; a < env_->num_attackers(); ++a) {
+      p.push_back(base_nets_ ? base_nets_->Policy(a) : base_->make(*env_));
+    }
+    return p;
+  }
+
   // Every legal move of every pending state, rolled out in parallel; the samples are added in
   // state and move order.
   void RollOutPending() {
@@ -177,7 +196,7 @@ class RolloutLearner : public AttackLearner {
         for (int k = 0; k < knobs_.rollouts; ++k) {
           const AttackEpisodeResult r =
               Rollout(*env_, skills_[static_cast<size_t>(omp_get_thread_num())].get(), st.world,
-                      agent_, m, *base_, rl::DeriveSeed(key, static_cast<uint64_t>(k)));
+                      agent_, m, Base(), rl::DeriveSeed(key, static_cast<uint64_t>(k)));
           sum += std::min(1.0, r.cost);
         }
         cost[static_cast<size_t>(job)] = sum / knobs_.rollouts;
@@ -217,6 +236,7 @@ class RolloutLearner : public AttackLearner {
   const AttackEnv* env_;
   int agent_;
   const AttackBaselineDef* base_;
+  std::shared_ptr<const LearnedNets> base_nets_;  // when rollout_nets is given
   int threads_;
   uint64_t seed_;
   rl::NfqLearner fit_;

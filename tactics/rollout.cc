@@ -2,6 +2,7 @@
 #include "tactics/rollout.h"
 
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "librl/binary_io.h"
@@ -48,20 +49,21 @@ uint64_t DecisionKey(const sim::WorldState& w, int attacker) {
 }
 
 AttackEpisodeResult Rollout(const AttackEnv& env, AttackSkills* skills, sim::WorldState world,
-                            int attacker, int move, const AttackBaselineDef& base, uint64_t seed) {
-  world.rng.Seed(seed);
-  const int na = env.num_attackers();
-  std::vector<std::unique_ptr<AttackPolicy>> policies;
-  std::vector<AttackPolicy*> pointers;
-  for (int a = 0; a < na; ++a) {
-    if (a == attacker) {
-      policies.push_back(std::make_unique<Forced>(move, base.make(env)));
-    } else {
-      policies.push_back(base.make(env));
-    }
-    pointers.push_back(policies.back().get());
+                            int attacker, int move, AttackPolicies base, uint64_t seed) {
+  if (static_cast<int>(base.size()) != env.num_attackers()) {
+    throw std::invalid_argument("rollout: one base policy per attacker expected");
   }
-  return RunAttackEpisode(env, skills, world, pointers, {});
+  world.rng.Seed(seed);
+  base[static_cast<size_t>(attacker)] =
+      std::make_unique<Forced>(move, std::move(base[static_cast<size_t>(attacker)]));
+  return RunAttackEpisode(env, skills, world, PolicyPointers(base), {});
+}
+
+AttackEpisodeResult Rollout(const AttackEnv& env, AttackSkills* skills, sim::WorldState world,
+                            int attacker, int move, const AttackBaselineDef& base, uint64_t seed) {
+  AttackPolicies policies;
+  for (int a = 0; a < env.num_attackers(); ++a) policies.push_back(base.make(env));
+  return Rollout(env, skills, std::move(world), attacker, move, std::move(policies), seed);
 }
 
 }  // namespace stormer::tactics

@@ -9,6 +9,7 @@
 #include "libsim/world_state.h"
 #include "tactics/attack_env.h"
 #include "tactics/attack_episode.h"
+#include "tactics/attack_eval.h"
 #include "tactics/attack_policy.h"
 
 namespace stormer::tactics {
@@ -18,8 +19,12 @@ namespace stormer::tactics {
 uint64_t DecisionKey(const sim::WorldState& world, int attacker);
 
 /// Plays `world` to its end: `attacker` starts `move` (in its observation frame, legal for it),
-/// then every attacker plays `base`; the noise stream is reseeded with `seed`. `skills` are the
-/// calling thread's own.
+/// then attacker i plays base[i] (fresh policies, one per attacker); the noise stream is reseeded
+/// with `seed`. `skills` are the calling thread's own.
+AttackEpisodeResult Rollout(const AttackEnv& env, AttackSkills* skills, sim::WorldState world,
+                            int attacker, int move, AttackPolicies base, uint64_t seed);
+
+/// The same with every attacker playing the baseline `base`.
 AttackEpisodeResult Rollout(const AttackEnv& env, AttackSkills* skills, sim::WorldState world,
                             int attacker, int move, const AttackBaselineDef& base, uint64_t seed);
 

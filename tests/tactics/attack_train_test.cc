@@ -14,6 +14,7 @@
 #include "librl/binary_io.h"
 #include "librl/checkpoint.h"
 #include "tactics/attack_bench.h"
+#include "tactics/attack_learner.h"
 #include "tactics/ppq_train.h"
 #include "tests/librl/temp_path.h"
 
@@ -222,6 +223,51 @@ TEST(AttackTrain, ATeacherChangesTheRunAndStaysDeterministic) {
   bad.out = dir + "/plain/bad.net";
   EXPECT_THROW(TrainAttack(bad), std::exception);
   EXPECT_FALSE(std::filesystem::exists(bad.out));
+  std::filesystem::remove_all(dir);
+}
+
+// The rollout learner's next iteration: the greedy policy of an earlier run's nets as the
+// rollouts' base changes what is learned, identically for any thread count; the file is loaded
+// with its own learner's tie-break, and a file of another task is refused, naming it, before
+// anything is written.
+TEST(AttackTrain, RolloutsOverAnEarlierRunsNetsAreDeterministic) {
+  const std::string dir = rl::testing::TempPath("tactics", "attack_train_rollout_nets");
+  for (const char* sub : {"/first", "/t1", "/t2"}) std::filesystem::create_directories(dir + sub);
+  AttackTrainSettings first = Tiny("optimistic", dir + "/first");
+  TrainAttack(first);
+  const AttackEnv env = MakeAttackEnv("2v1", "v19", "");
+  const AttackFeatureMap map(env.params, env.settings, env.rules);
+  const LearnedNets learned = LoadLearnedNets(first.out, env, &map);
+  EXPECT_EQ(learned.learner, "optimistic");
+  EXPECT_EQ(learned.tolerance, 0.005);
+  EXPECT_GE(learned.progress_rate, 0.0);
+  EXPECT_THROW(LoadLearnedNets(first.out, env, &map, "iql"), rl::FileError);
+
+  const AttackTrainSettings plain = Tiny("rollout", dir + "/first");
+  AttackTrainSettings one = Tiny("rollout", dir + "/t1");
+  one.knobs.Set("rollout_nets", first.out);
+  one.threads = 1;
+  AttackTrainSettings two = one;
+  two.out = dir + "/t2/rollout.net";
+  two.threads = 2;
+  TrainAttack(plain);
+  TrainAttack(one);
+  TrainAttack(two);
+  EXPECT_EQ(NetsOf(one.out), NetsOf(two.out));
+  EXPECT_NE(NetsOf(one.out), NetsOf(plain.out));
+  EXPECT_EQ(rl::LoadNetFile(one.out).Metadata("rollout_nets"), first.out);
+
+  AttackTrainSettings other = Tiny("rollout", dir + "/t2");
+  other.task = "2v2";
+  other.knobs.Set("rollout_nets", first.out);
+  other.out = dir + "/t2/other.net";
+  try {
+    TrainAttack(other);
+    ADD_FAILURE() << "2v1 nets accepted as a 2v2 base";
+  } catch (const rl::FileError& e) {
+    EXPECT_NE(std::string(e.what()).find(first.out), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(other.out));
   std::filesystem::remove_all(dir);
 }
 
