@@ -39,7 +39,8 @@ rm -f "$out"/*.ckpt
 # whose best curve point has the highest progress-set rate (column successes of the CSV; ties:
 # the lower seed). The online learners run 40000 episodes in 2v1 / 2v2 and 20000 in 3v2; NFQ
 # 6000 (fits are its cost); rollout 4000 (its rollouts are its cost), its episodes played at
-# first with rules' moves, the share falling linearly to none.
+# first with rules' moves, the share falling linearly to none, and in 2v1 / 2v2 a second
+# iteration of 4000 over the first's policy (in 3v2 two iterations would take about 22 minutes).
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for task in 2v1 2v2 3v2; do
@@ -55,6 +56,12 @@ for task in 2v1 2v2 3v2; do
       base="$work/tactic-$task-$learner-v19-seed$seed"
       "$bin/train-attack" --task "$task" --learner "$learner" --seed "$seed" --threads "$threads" --quiet \
         "${extra[@]}" --out "$base.net"
+      if [ "$learner" = rollout ] && [ "$task" != 3v2 ]; then
+        # The second iteration: rollouts played by the first iteration's greedy policy.
+        "$bin/train-attack" --task "$task" --learner rollout --seed "$seed" --threads "$threads" \
+          --quiet --episodes 4000 --rollout-nets "$base.net" --out "$base-2.net"
+        base="$base-2"
+      fi
       goals=$(tail -n +2 "$base.csv" | cut -d, -f6 | sort -n | tail -1)
       if [ "$goals" -gt "$best_goals" ]; then
         best_goals=$goals
