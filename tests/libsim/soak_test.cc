@@ -28,6 +28,12 @@ bool Reports(const std::vector<std::string>& problems, const std::vector<std::st
   return false;
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 std::string Joined(const std::vector<std::string>& problems) {
   std::string out;
   for (const std::string& p : problems) out += p + "\n";
@@ -57,8 +63,10 @@ TEST(SoakTest, ShortSoakViolatesNoInvariantAndCoversThePhysics) {
   EXPECT_LE(r.max_ball_beyond_pitch, kPitchMargin + 1.0);
   EXPECT_LE(r.max_player_beyond_margin, 2.0);
   EXPECT_GT(r.cycles_per_s, 0.0);
-  // Memory: the games allocate nothing that stays.
-  if (r.rss_start_kb > 0) {
+  // Memory: the games allocate nothing that stays. Checked in the normal build only: under
+  // AddressSanitizer its allocator's quarantine and shadow pages move the RSS by tens of KB from
+  // run to run (76 KB in 1 of 6 runs of this test), and LeakSanitizer checks for leaks there.
+  if (r.rss_start_kb > 0 && !kAddressSanitizer) {
     EXPECT_LE(r.rss_growth_kb, 64) << r.rss_warm_kb << " -> " << r.rss_end_kb;
   }
 }
