@@ -8,9 +8,9 @@
 // then every attacker playing `base` (a baseline, rules by default, or with `rollout_nets` the
 // greedy policy of a tactic net file, e.g. an earlier rollout run's: the next iteration of policy
 // improvement) to the episode's end; the move's sample is the mean cost of its rollouts
-// (step_cost x cycles, + 1 unless a goal; clipped to [0, 1]). Rollout k of every move of a state draws the same noise stream, seeded from (run
-// seed, agent, state index, k): common random numbers, so that the moves' samples differ by the
-// moves more than by the noise.
+// (step_cost x cycles, + 1 unless a goal; clipped to [0, 1]). Rollout k of every move of a state
+// draws the same noise stream, seeded from (run seed, agent, state index, k): common random
+// numbers, so that the moves' samples differ by the moves more than by the noise.
 //
 // With `advantage` (the default) the fitted target is the move's advantage, 0.5 + (its sample -
 // the mean of the state's samples over its legal moves) / 2: the state's own value, which varies
