@@ -52,30 +52,27 @@ std::unique_ptr<AttackPolicy> LearnedNets::Policy(int i) const {
 
 LearnedNets LoadLearnedNets(const std::string& path, const AttackEnv& env,
                             const rl::QFeatureMap* map, const std::string& learner) {
-  std::string name = learner;
-  if (name.empty()) {
-    name = rl::LoadNetFile(path).Metadata("learner");
-    bool known = false;
-    for (const AttackLearnerDef& d : AttackLearners()) known = known || d.name == name;
-    if (!known) {
-      throw rl::FileError(
-          path, "nets of learner '" + io::Clip(name) + "', not one of " + AttackLearnerNames());
-    }
+  rl::NetFile file = rl::LoadNetFile(path);
+  const std::string name = learner.empty() ? file.Metadata("learner") : learner;
+  const AttackLearnerDef* def = nullptr;
+  try {
+    def = &FindAttackLearner(name);
+  } catch (const std::invalid_argument& e) {
+    throw rl::FileError(path, std::string("nets of ") + e.what());
   }
-  const AttackLearnerDef& def = FindAttackLearner(name);
   LearnedNets out;
   out.learner = name;
-  out.q = LoadAttackNets(path, env, map, name);
+  out.q = AttackNetsOf(std::move(file), path, env, map, name);
   try {
     out.progress_rate =
         rl::ParseSettingNumber<double>(out.q.file.Metadata("progress_rate", "-1"), -1.0, 1.0);
     // The learner's policy with the knobs it was trained with (its tie-break).
     LearnerKnobs knobs;
-    for (const rl::Setting<LearnerKnobs>& k : def.knobs) {
+    for (const rl::Setting<LearnerKnobs>& k : def->knobs) {
       const std::string v = out.q.file.Metadata(k.key);
       if (!v.empty()) k.set(&knobs, v);
     }
-    out.tolerance = def.tolerance(knobs);
+    out.tolerance = def->tolerance(knobs);
   } catch (const rl::SettingError& err) {
     throw rl::FileError(path, std::string("metadata: ") + err.what());
   }

@@ -156,5 +156,8 @@ struct AttackNets {
 };
 AttackNets LoadAttackNets(const std::string& path, const AttackEnv& env, const rl::QFeatureMap* map,
                           const std::string& learner);
+/// The same for a file already read from `path` (which the errors name).
+AttackNets AttackNetsOf(rl::NetFile file, const std::string& path, const AttackEnv& env,
+                        const rl::QFeatureMap* map, const std::string& learner);
 
 }  // namespace stormer::tactics

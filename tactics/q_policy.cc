@@ -1,4 +1,6 @@
 // The learned tactical policy over Q nets, and the tactic net files it reads (attack_policy.h).
+#include <utility>
+
 #include "libio/files.h"
 #include "librl/text.h"
 #include "tactics/attack_policy.h"
@@ -17,8 +19,13 @@ int QPolicy::Choose(const AttackDecision& d, rl::Rng* rng) {
 
 AttackNets LoadAttackNets(const std::string& path, const AttackEnv& env, const rl::QFeatureMap* map,
                           const std::string& learner) {
+  return AttackNetsOf(rl::LoadNetFile(path), path, env, map, learner);
+}
+
+AttackNets AttackNetsOf(rl::NetFile file, const std::string& path, const AttackEnv& env,
+                        const rl::QFeatureMap* map, const std::string& learner) {
   AttackNets out;
-  out.file = rl::LoadNetFile(path);
+  out.file = std::move(file);
   const rl::NetFile& f = out.file;
   auto fail = [&](const std::string& what) { throw rl::FileError(path, what); };
   CheckAttackNetFile(f, path, env, "tactic");
