@@ -290,6 +290,10 @@ int main(int argc, char** argv) {
                  "--tactics: add the rollout planner's reference row with this many rollouts per "
                  "move (slow: it simulates every move at each decision; 0 = none)")
       ->capture_default_str();
+  app.add_option("--html", attack.html,
+                 "--tactics: with --rcg-dir, a replay page beside each log and an index.html "
+                 "(1) or none (0)")
+      ->capture_default_str();
   app.add_option("--rcg-episodes", attack.rcg_episodes, "--tactics: logged episodes per policy")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();

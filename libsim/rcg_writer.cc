@@ -476,14 +476,18 @@ void RcgWriter::Write(const WorldState& state) {
   ++shows_written_;
 }
 
-void RcgWriter::Message(int time, std::string_view text) {
+void RcgWriter::Message(int time, std::string_view text, int board) {
   CheckOpen();
+  if (board != 1 && board != 2) {
+    throw std::invalid_argument("rcg: message board " + std::to_string(board) +
+                                " is neither 1 nor 2 ('" + path_ + "')");
+  }
   if (have_time_ && time < last_time_) {
     throw std::invalid_argument("rcg: message time " + std::to_string(time) +
                                 " is before the last written time " + std::to_string(last_time_) +
                                 " ('" + path_ + "')");
   }
-  const std::string line = MessageLine(time, 1, text) + '\n';
+  const std::string line = MessageLine(time, board, text) + '\n';
   if (header_written_) {
     Append(line);
   } else {

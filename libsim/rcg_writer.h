@@ -112,10 +112,13 @@ class RcgWriter {
   /// the last time written or the state is malformed (see RcgShowLine).
   void Write(const WorldState& state);
 
-  /// Logs `(msg T 1 "TEXT")` (line breaks in the text become spaces). A message precedes the
-  /// next cycle's lines, so call it before Write() of the cycle it belongs to; T must not be
-  /// smaller than the last time written (std::invalid_argument).
-  void Message(int time, std::string_view text);
+  /// Logs `(msg T BOARD "TEXT")` (line breaks in the text become spaces). A message precedes
+  /// the next cycle's lines, so call it before Write() of the cycle it belongs to; T must not be
+  /// smaller than the last time written (std::invalid_argument). Board 1 is the message board
+  /// (the decisions, the result), 2 the log board (annotations such as the defenders'
+  /// earliest-reach points, which viewers that do not know them skip); any other board throws
+  /// std::invalid_argument.
+  void Message(int time, std::string_view text, int board = 1);
 
   /// Writes `(msg T 1 "(result YYYYMMDDhhmm L_sl-vs-R_sr)")` and the final `(team T ...)` line
   /// with the last written time and score (0 and 0-0 if no cycle was written; the file is then

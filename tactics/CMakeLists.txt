@@ -7,4 +7,4 @@ add_library(stormer_tactics STATIC ${STORMER_TACTICS_SOURCES})
 target_include_directories(stormer_tactics PUBLIC ${STORMER_ROOT})
 target_link_libraries(
   stormer_tactics PUBLIC stormer_skill_kick stormer_skill_intercept stormer_skill_go_to_position
-                         stormer_skill_dribble stormer_skill_hold_ball)
+                         stormer_skill_dribble stormer_skill_hold_ball stormer_view)

@@ -8,10 +8,12 @@
 #include <memory>
 #include <optional>
 
+#include "libio/atomic_file.h"
 #include "libio/output_claim.h"
 #include "librl/settings_table.h"
 #include "librl/text.h"
 #include "libsim/rcg_writer.h"
+#include "libview/replay.h"
 #include "skills/common/skill_nets.h"
 #include "tactics/attack_env.h"
 #include "tactics/attack_learner.h"
@@ -53,6 +55,9 @@ PolicyFactory FactoryOf(const AttackEnv& env, const Candidate& c) {
   return EachAttacker(na, [&env, b](int) { return b->make(env); });
 }
 
+// The replay index of a run's logs (with html).
+constexpr const char* kIndexName = "index.html";
+
 // The name of the i-th logged episode of a policy.
 std::string RcgLogName(const std::string& task, const std::string& policy, int i) {
   return task + "-" + policy + "-" + std::to_string(i) + ".rcg";
@@ -73,14 +78,33 @@ io::OutputClaim ClaimLogs(const AttackBenchSettings& s) {
     for (const std::string& policy : policies) {
       for (int i = 0; i < s.rcg_episodes && i < s.episodes; ++i) {
         logs.names.push_back(RcgLogName(task, policy, i));
+        if (s.html) logs.names.push_back(view::ReplayPathFor(RcgLogName(task, policy, i)));
       }
     }
   }
+  if (s.html) logs.names.push_back(kIndexName);
   return io::OutputClaim::Claim({}, {}, {logs});
 }
 
+// The log-board annotation of a cycle: each defender's earliest-reach point and cycles.
+std::string ReachAnnotation(const AttackEnv& env, const sim::WorldState& w) {
+  std::string text;
+  char buf[96];
+  for (int k = 0; k < env.settings.num_defenders; ++k) {
+    const int d = env.num_attackers() + k;
+    const Reach r = EarliestReach(env.params, w, d, env.params.maxpower,
+                                  env.settings.turn_threshold_deg, env.settings.reach_horizon);
+    const auto& p = w.players[d];
+    std::snprintf(buf, sizeof buf, "(reach (%c %d) %.2f %.2f %d)",
+                  p.side == sim::Side::kLeft ? 'l' : 'r', p.unum, r.point.x, r.point.y, r.cycles);
+    text += buf;
+  }
+  return text;
+}
+
 void WriteLogs(const AttackEnv& env, const AttackBenchSettings& s, const std::string& task,
-               const Candidate& c, std::vector<std::string>* notes) {
+               const Candidate& c, std::vector<view::ReplayIndexEntry>* index,
+               std::vector<std::string>* notes) {
   if (s.rcg_dir.empty() || s.rcg_episodes <= 0) return;
   std::unique_ptr<AttackSkills> skills = env.MakeSkills();
   const AttackPolicies policies = FactoryOf(env, c)();
@@ -92,7 +116,10 @@ void WriteLogs(const AttackEnv& env, const AttackBenchSettings& s, const std::st
     rs.start_date = "202612150000";
     sim::RcgWriter log(path, env.params, rs);
     EpisodeHooks hooks;
-    hooks.on_cycle = [&log](const sim::WorldState& w) { log.Write(w); };
+    hooks.on_cycle = [&log, &env](const sim::WorldState& w) {
+      log.Message(w.time, ReachAnnotation(env, w), 2);
+      log.Write(w);
+    };
     hooks.on_decision = [&log, &env](const sim::WorldState& w, int attacker, int move) {
       log.Message(w.time, "A" + std::to_string(attacker + 1) + ": " + env.moves.Name(move));
     };
@@ -104,7 +131,22 @@ void WriteLogs(const AttackEnv& env, const AttackBenchSettings& s, const std::st
     log.Close();
     notes->push_back("wrote " + path + " (" + AttackOutcomeName(r.outcome) + " after " +
                      std::to_string(r.cycles) + " cycles)");
+    if (!s.html) continue;
+    const std::string page = view::ReplayPathFor(path);
+    view::WriteReplay(path, page,
+                      task + " " + c.policy + ", episode " + std::to_string(i) + " of set " +
+                          std::to_string(s.test_set) + ": " + AttackOutcomeName(r.outcome));
+    index->push_back({task, c.policy, AttackOutcomeName(r.outcome), i, r.cycles,
+                      std::filesystem::path(page).filename().string()});
   }
+  if (!s.html) return;
+  const std::string index_path = s.rcg_dir + "/" + kIndexName;
+  io::WriteFileAtomic(
+      index_path,
+      view::ReplayIndexHtml("stormer benchmark replays",
+                            "preset " + s.preset + ", held-out set " + std::to_string(s.test_set) +
+                                ", defenders chase; " + std::to_string(index->size()) + " episodes",
+                            *index));
 }
 
 // Refuses an empty task list, a task not in the table and a task named twice (its rows would be
@@ -144,6 +186,7 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
     }
   }
   const io::OutputClaim logs = ClaimLogs(s);
+  std::vector<view::ReplayIndexEntry> index;  // the replays written so far (with html)
   const std::string tactic_dir = s.tactic_nets_dir.empty() ? s.nets_dir : s.tactic_nets_dir;
   for (const std::string& task : s.tasks) {
     const AttackEnv env = MakeAttackEnv(task, s.preset, s.nets_dir);
@@ -244,7 +287,7 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
       };
       for (const Candidate& c : candidates) {
         add_row(c, EvaluateAttack(style_env, FactoryOf(style_env, c), e), c.policy);
-        if (main_rows) WriteLogs(style_env, s, task, c, notes);
+        if (main_rows) WriteLogs(style_env, s, task, c, &index, notes);
       }
       std::vector<std::pair<const Candidate*, AttackEvalResult>> learner_results;
       for (const Candidate& c : learners) {
@@ -265,11 +308,17 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
           add_row(*c, r, "learned");
           Candidate named = *c;
           named.policy = "learned";
-          if (main_rows) WriteLogs(style_env, s, task, named, notes);
+          if (main_rows) WriteLogs(style_env, s, task, named, &index, notes);
         }
       }
       for (const auto& [c, r] : learner_results) add_row(*c, r, c->policy);
     }
+  }
+  if (!index.empty()) {
+    std::error_code ec;
+    const std::filesystem::path page = std::filesystem::absolute(s.rcg_dir + "/" + kIndexName, ec);
+    notes->push_back("replays of the logs in the browser: open file://" +
+                     (ec ? s.rcg_dir + "/" + kIndexName : page.lexically_normal().string()));
   }
   return rows;
 }

@@ -14,9 +14,13 @@
 // by the progress-set rate recorded in the net files (held-out set 0), never by the benchmark
 // set, and repeats that learner's row under its name.
 //
-// It also writes a few episodes per policy as .rcg logs (rcg_dir/<task>-<policy>-<i>.rcg, with a
-// message at every decision; chase rows only) so that the play can be watched in rcssmonitor or
-// soccerwindow2.
+// It also writes a few episodes per policy as .rcg logs (rcg_dir/<task>-<policy>-<i>.rcg; chase
+// rows only) so that the play can be watched in rcssmonitor or soccerwindow2: a message at every
+// decision (board 1, `A2: pass`) and, every cycle, each defender's earliest-reach point on the
+// log board (board 2, `(reach (r 1) X Y C)`: where and in how many cycles it can reach the
+// ball, EarliestReach at full power). With `html`, each log also gets its replay page beside it
+// (<name>.html, libview/replay.h) and the folder an index.html linking every page written,
+// rewritten after each policy's logs.
 #pragma once
 
 #include <cstdint>
@@ -41,6 +45,7 @@ struct AttackBenchSettings {
   int threads = 0;
   std::string rcg_dir;         // the .rcg logs' folder ("" = no logs: written only where asked)
   int rcg_episodes = 2;        // logged episodes per policy
+  bool html = true;            // a replay page beside each log, and rcg_dir/index.html
   bool allow_missing = false;  // skip a policy whose nets are missing (else an error)
   /// The defenders' styles, one block of rows each (DefenderStyle): the task's (chase) first,
   /// then the robustness rows against defenders no policy trained with.

@@ -473,13 +473,17 @@ void CheckEpisodeFile(const std::string& path, int version) {
   EXPECT_EQ(log.shows[7].time, 5);
 
   // Messages and the close.
-  ASSERT_EQ(log.messages.size(), 3u);
+  ASSERT_EQ(log.messages.size(), 4u);
   EXPECT_EQ(log.messages[0].text, "referee: (kick_off \"l\") line two");
   EXPECT_EQ(log.messages[0].show_index, 0);
   EXPECT_EQ(log.messages[0].line, 22);  // after the 18 player types, before the first playmode
   EXPECT_EQ(log.messages[1].text, "goal_l_1");
   EXPECT_EQ(log.messages[1].show_index, 3);
   EXPECT_LT(log.messages[1].line, log.playmodes[1].line);
+  EXPECT_EQ(log.messages[1].board, 1);
+  EXPECT_EQ(log.messages[2].text, "(reach (r 1) 1.5 -2 3)");  // the log board
+  EXPECT_EQ(log.messages[2].board, 2);
+  EXPECT_EQ(log.messages[2].show_index, 5);
   EXPECT_EQ(lines[lines.size() - 2],
             "(msg 6 1 \"(result 202612120704 stormer_l_1-vs-stormer_r_0)\")");
   EXPECT_EQ(lines.back(), "(team 6 stormer_l stormer_r 1 0)");
@@ -492,6 +496,7 @@ void WriteEpisode(const std::string& path, int version) {
   w.Message(1, "referee: (kick_off \"l\")\nline two");
   for (size_t k = 0; k < states.size(); ++k) {
     if (k == 3) w.Message(states[k].time, "goal_l_1");
+    if (k == 5) w.Message(states[k].time, "(reach (r 1) 1.5 -2 3)", 2);
     w.Write(states[k]);
   }
   EXPECT_FALSE(Exists(path));  // nothing at the path before Close
@@ -642,6 +647,8 @@ TEST_F(RcgWriterTest, RejectsBadArgumentsWithoutWritingAnything) {
   w.Write(states[2]);
   EXPECT_THROW(w.Write(states[0]), std::invalid_argument);
   EXPECT_THROW(w.Message(1, "late"), std::invalid_argument);
+  EXPECT_THROW(w.Message(states[2].time, "board 3", 3), std::invalid_argument);
+  EXPECT_THROW(w.Message(states[2].time, "board 0", 0), std::invalid_argument);
   WorldState dup = states[2];
   dup.players[1].unum = 1;  // two left #1
   EXPECT_THROW(w.Write(dup), std::invalid_argument);
