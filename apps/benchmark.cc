@@ -294,6 +294,10 @@ int main(int argc, char** argv) {
                  "--tactics: with --rcg-dir, a replay page beside each log and an index.html "
                  "(1) or none (0)")
       ->capture_default_str();
+  app.add_option("--rcg-first", attack.rcg_first,
+                 "--tactics: the first logged episode (its index in the held-out set)")
+      ->check(CLI::Range(0, 10000000))
+      ->capture_default_str();
   app.add_option("--rcg-episodes", attack.rcg_episodes, "--tactics: logged episodes per policy")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();

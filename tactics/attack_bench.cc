@@ -76,7 +76,7 @@ io::OutputClaim ClaimLogs(const AttackBenchSettings& s) {
   for (const AttackLearnerDef& d : AttackLearners()) policies.push_back(d.name);
   for (const std::string& task : s.tasks) {
     for (const std::string& policy : policies) {
-      for (int i = 0; i < s.rcg_episodes && i < s.episodes; ++i) {
+      for (int i = s.rcg_first; i < s.rcg_first + s.rcg_episodes && i < s.episodes; ++i) {
         logs.names.push_back(RcgLogName(task, policy, i));
         if (s.html) logs.names.push_back(view::ReplayPathFor(RcgLogName(task, policy, i)));
       }
@@ -108,7 +108,7 @@ void WriteLogs(const AttackEnv& env, const AttackBenchSettings& s, const std::st
   if (s.rcg_dir.empty() || s.rcg_episodes <= 0) return;
   std::unique_ptr<AttackSkills> skills = env.MakeSkills();
   const AttackPolicies policies = FactoryOf(env, c)();
-  for (int i = 0; i < s.rcg_episodes && i < s.episodes; ++i) {
+  for (int i = s.rcg_first; i < s.rcg_first + s.rcg_episodes && i < s.episodes; ++i) {
     const std::string path = s.rcg_dir + "/" + RcgLogName(task, c.policy, i);
     sim::RcgSettings rs;
     rs.team_l = "attack_" + c.policy;

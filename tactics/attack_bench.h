@@ -14,13 +14,14 @@
 // by the progress-set rate recorded in the net files (held-out set 0), never by the benchmark
 // set, and repeats that learner's row under its name.
 //
-// It also writes a few episodes per policy as .rcg logs (rcg_dir/<task>-<policy>-<i>.rcg; chase
-// rows only) so that the play can be watched in rcssmonitor or soccerwindow2: a message at every
-// decision (board 1, `A2: pass`) and, every cycle, each defender's earliest-reach point on the
-// log board (board 2, `(reach (r 1) X Y C)`: where and in how many cycles it can reach the
-// ball, EarliestReach at full power). With `html`, each log also gets its replay page beside it
-// (<name>.html, libview/replay.h) and the folder an index.html linking every page written,
-// rewritten after each policy's logs.
+// It also writes a few episodes per policy as .rcg logs (rcg_dir/<task>-<policy>-<i>.rcg, i the
+// episode's index in the held-out set, from rcg_first on; chase rows only) so that the play can
+// be watched in rcssmonitor or soccerwindow2: a message at every decision (board 1, `A2: pass`)
+// and, every cycle, each defender's earliest-reach point on the log board (board 2,
+// `(reach (r 1) X Y C)`: where and in how many cycles it can reach the ball, EarliestReach at
+// full power). With `html`, each log also gets its replay page beside it (<name>.html,
+// libview/replay.h) and the folder an index.html linking every page written, rewritten after
+// each policy's logs.
 #pragma once
 
 #include <cstdint>
@@ -45,6 +46,7 @@ struct AttackBenchSettings {
   int threads = 0;
   std::string rcg_dir;         // the .rcg logs' folder ("" = no logs: written only where asked)
   int rcg_episodes = 2;        // logged episodes per policy
+  int rcg_first = 0;           // the first logged episode (episodes rcg_first, rcg_first + 1, ...)
   bool html = true;            // a replay page beside each log, and rcg_dir/index.html
   bool allow_missing = false;  // skip a policy whose nets are missing (else an error)
   /// The defenders' styles, one block of rows each (DefenderStyle): the task's (chase) first,

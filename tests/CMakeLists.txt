@@ -47,7 +47,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps)
     # The tools under test are run from the build's bin directory.
     target_compile_definitions(apps_tests PRIVATE STORMER_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
     add_dependencies(apps_tests benchmark train-kick train-skill demo trace-check train-2v1
-                     train-2v2 train-ppq)
+                     train-2v2 train-ppq replay)
   endif()
 endif()
 
