@@ -115,6 +115,11 @@ json ParseReach(std::string_view text, const std::map<std::pair<char, int>, int>
     number(&y);
     number(&cycles);
     literal(")");
+    // checked before any conversion to int (a huge or fractional number would be undefined)
+    if (!(unum >= 1 && unum <= 11) || unum != std::floor(unum)) fail("unum outside 1..11");
+    if (!(cycles >= 0 && cycles <= 1e6) || cycles != std::floor(cycles)) {
+      fail("cycles not a count");
+    }
     const auto it = slots.find({side, static_cast<int>(unum)});
     if (it == slots.end())
       fail("no live player " + std::string(1, side) + std::to_string(static_cast<int>(unum)));

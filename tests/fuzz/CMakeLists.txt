@@ -14,7 +14,7 @@ foreach(target IN LISTS STORMER_FUZZ_TARGETS)
   add_executable(fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/${target}_fuzz.cc
                                 ${CMAKE_CURRENT_SOURCE_DIR}/libfuzzer_entry.cc)
   target_compile_definitions(fuzz_${target} PRIVATE STORMER_FUZZ_FUNCTION=${fuzz_function_${target}})
-  target_link_libraries(fuzz_${target} PRIVATE stormer_trace stormer_rl)
+  target_link_libraries(fuzz_${target} PRIVATE stormer_trace stormer_rl stormer_view)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   set_target_properties(fuzz_${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
 endforeach()

@@ -159,6 +159,17 @@ TEST_F(ReplayTest, OtherMessagesAreListedAndABadReachAnnotationNamesFileAndLine)
               0u)
         << e.what();
   }
+  // numbers that are no unum or no count (a conversion to int would be undefined)
+  for (const char* group :
+       {"(reach (r 1e300) 1 2 3)", "(reach (r 1.5) 1 2 3)", "(reach (r 1) 1 2 -1)",
+        "(reach (r 1) 1 2 1e300)", "(reach (r 1) nan 2 3)", "(reach (r 1) 1 2 3"}) {
+    std::string odd = ReadText(log_);
+    const size_t q = odd.find("(msg 2 2 \"") + std::string("(msg 2 2 \"").size();
+    odd.replace(q, odd.find("\")", q) - q, group);
+    WriteText(Path("odd.rcg"), odd);
+    EXPECT_THROW(ReplayData(sim::ReadRcg(Path("odd.rcg")), "x", "odd.rcg"), std::runtime_error)
+        << group;
+  }
   // a reach for a slot that is not on the field
   std::string ghost = ReadText(log_);
   ghost.replace(ghost.find("(reach (r 1) "), 13, "(reach (r 7) ");
