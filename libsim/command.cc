@@ -20,102 +20,25 @@
 #include <vector>
 
 #include "libsim/params.h"
+#include "libsim/sexp.h"
 
 namespace stormer::sim {
 namespace {
-
-// A parsed S-expression: an atom, or a list of S-expressions.
-struct Sexp {
-  std::string_view atom;  // empty for a list
-  std::vector<Sexp> items;
-  bool is_list = false;
-};
-
-bool IsSpace(char c) {
-  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v';
-}
 
 // Input text as it may appear inside a one-line error message: control characters (a line
 // break among them) as \xHH, cut to at most 40 characters (io::Clip, libio/files.h).
 std::string Printable(std::string_view text) { return io::Clip(text); }
 
-// Reads the S-expressions of `text` into *out; false with *error on unbalanced parentheses or
-// an atom outside any list.
-class Reader {
- public:
-  explicit Reader(std::string_view text) : text_(text) {}
-
-  bool ReadAll(std::vector<Sexp>* out, std::string* error) {
-    for (;;) {
-      SkipSpace();
-      if (pos_ == text_.size()) return true;
-      if (text_[pos_] != '(') {
-        *error = "expected '(' at '" + Printable(Rest()) + "'";
-        return false;
-      }
-      Sexp s;
-      if (!ReadList(&s, 0, error)) return false;
-      out->push_back(std::move(s));
-    }
-  }
-
- private:
-  static constexpr int kMaxDepth = 8;
-
-  void SkipSpace() {
-    while (pos_ < text_.size() && IsSpace(text_[pos_])) ++pos_;
-  }
-
-  std::string_view Rest() const {
-    std::string_view r = text_.substr(pos_);
-    return r.size() > 20 ? r.substr(0, 20) : r;
-  }
-
-  // At '(' : reads up to and including the matching ')'.
-  bool ReadList(Sexp* list, int depth, std::string* error) {
-    if (depth >= kMaxDepth) {
-      *error = "too deeply nested";
-      return false;
-    }
-    list->is_list = true;
-    ++pos_;  // '('
-    for (;;) {
-      SkipSpace();
-      if (pos_ == text_.size()) {
-        *error = "missing ')'";
-        return false;
-      }
-      const char c = text_[pos_];
-      if (c == ')') {
-        ++pos_;
-        return true;
-      }
-      Sexp item;
-      if (c == '(') {
-        if (!ReadList(&item, depth + 1, error)) return false;
-      } else {
-        const size_t start = pos_;
-        while (pos_ < text_.size() && !IsSpace(text_[pos_]) && text_[pos_] != '(' &&
-               text_[pos_] != ')') {
-          ++pos_;
-        }
-        item.atom = text_.substr(start, pos_ - start);
-      }
-      list->items.push_back(std::move(item));
-    }
-  }
-
-  std::string_view text_;
-  size_t pos_ = 0;
-};
+// Commands nest at most two levels (a dash's legs); the reader refuses more than 8.
+constexpr int kMaxDepth = 8;
 
 // A finite number using the whole atom.
 bool ParseNumber(const Sexp& s, double* value, std::string* error) {
-  if (s.is_list || s.atom.empty()) {
+  if (!s.is_atom() || s.text.empty()) {
     *error = "expected a number";
     return false;
   }
-  const std::string token(s.atom);
+  const std::string token(s.text);
   char* end = nullptr;
   const double v = std::strtod(token.c_str(), &end);
   if (end != token.c_str() + token.size() || !std::isfinite(v)) {
@@ -128,7 +51,7 @@ bool ParseNumber(const Sexp& s, double* value, std::string* error) {
 
 // Reads the n numeric arguments of a (name a1 .. an) list.
 bool ParseArgs(const Sexp& list, size_t n, double* values, std::string* error) {
-  const std::string_view name = list.items[0].atom;
+  const std::string_view name = list.items[0].text;
   if (list.items.size() != n + 1) {
     *error =
         std::string(name) + ": expected " + std::to_string(n) + (n == 1 ? " number" : " numbers");
@@ -145,14 +68,14 @@ bool ParseArgs(const Sexp& list, size_t n, double* values, std::string* error) {
 
 // `(l P D)` or `(r P D)` inside a dash.
 bool ParseLeg(const Sexp& s, Command* c, std::string* error) {
-  if (!s.is_list || s.items.empty() || s.items[0].is_list ||
-      (s.items[0].atom != "l" && s.items[0].atom != "r")) {
+  if (!s.is_list() || s.items.empty() || !s.items[0].is_atom() ||
+      (s.items[0].text != "l" && s.items[0].text != "r")) {
     *error = "dash: expected numbers or legs (l P D) / (r P D)";
     return false;
   }
-  DashLeg* leg = s.items[0].atom == "l" ? &c->left : &c->right;
+  DashLeg* leg = s.items[0].text == "l" ? &c->left : &c->right;
   if (leg->active) {
-    *error = "dash: leg '" + std::string(s.items[0].atom) + "' given twice";
+    *error = "dash: leg '" + std::string(s.items[0].text) + "' given twice";
     return false;
   }
   double v[2];
@@ -167,7 +90,7 @@ bool ParseLeg(const Sexp& s, Command* c, std::string* error) {
 bool ParseDash(const Sexp& list, Command* c, std::string* error) {
   c->type = CommandType::kDash;
   const size_t n = list.items.size() - 1;
-  if (n >= 1 && list.items[1].is_list) {
+  if (n >= 1 && list.items[1].is_list()) {
     if (n > 2) {
       *error = "dash: at most two legs";
       return false;
@@ -200,9 +123,9 @@ bool ParseTackle(const Sexp& list, Command* c, std::string* error) {
   }
   if (n == 2) {
     const Sexp& f = list.items[2];
-    if (!f.is_list && (f.atom == "on" || f.atom == "true")) {
+    if (f.is_atom() && (f.text == "on" || f.text == "true")) {
       c->foul = true;
-    } else if (!f.is_list && (f.atom == "off" || f.atom == "false")) {
+    } else if (f.is_atom() && (f.text == "off" || f.text == "false")) {
       c->foul = false;
     } else {
       *error = "tackle: foul flag must be on, off, true or false";
@@ -215,11 +138,11 @@ bool ParseTackle(const Sexp& list, Command* c, std::string* error) {
 // One top-level list: a body command into *body or a turn_neck into *neck.
 bool ParseOne(const Sexp& list, Command* body, bool* has_body, bool* has_neck, double* neck,
               std::string* error) {
-  if (list.items.empty() || list.items[0].is_list) {
+  if (list.items.empty() || !list.items[0].is_atom()) {
     *error = "expected a command name after '('";
     return false;
   }
-  const std::string_view name = list.items[0].atom;
+  const std::string_view name = list.items[0].text;
   if (name == "turn_neck") {
     if (*has_neck) {
       *error = "more than one turn_neck";
@@ -335,7 +258,7 @@ std::optional<Command> ParseCommand(std::string_view text, std::string* error) {
   std::string local_error;
   std::string* err = error != nullptr ? error : &local_error;
   std::vector<Sexp> lists;
-  if (!Reader(text).ReadAll(&lists, err)) return std::nullopt;
+  if (!ReadSexps(text, kMaxDepth, &lists, err)) return std::nullopt;
   if (lists.empty()) {
     *err = "empty command";
     return std::nullopt;
