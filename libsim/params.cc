@@ -509,6 +509,13 @@ const std::vector<ParamInfo>& ParamTable() {
   return table;
 }
 
+const ParamInfo* FindParam(std::string_view name) {
+  for (const ParamInfo& info : ParamTable()) {
+    if (info.name == name) return &info;
+  }
+  return nullptr;
+}
+
 bool SetParam(Params* params, std::string_view name, std::string_view value, std::string* error) {
   const Entry* entry = FindEntry(name);
   if (entry == nullptr) {

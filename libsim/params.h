@@ -84,6 +84,9 @@ struct ParamInfo {
 /// Every parameter, server parameters first, each group in alphabetical order.
 const std::vector<ParamInfo>& ParamTable();
 
+/// The table's row of a parameter (nullptr for a name libsim does not know).
+const ParamInfo* FindParam(std::string_view name);
+
 /// A parameter file or value that cannot be used; what() is one line naming file:line.
 class ParamsError : public std::runtime_error {
  public:

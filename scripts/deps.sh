@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Installs the Debian packages stormer builds with, when any is missing. As root it runs
 # apt-get; otherwise it prints the exact apt-get line and exits non-zero.
-# With `--optional PKG...` it installs those packages instead (as root), or, when not root, prints
-# which are missing and what that skips, and exits 0: the tests that need them skip themselves.
+# With `--required PKG...` it does the same for those packages instead of the build's. With
+# `--optional PKG...` it installs those (as root), or, when not root, prints which are missing
+# and exits 0: the tests that need them skip themselves.
 set -euo pipefail
 optional=0
 if [ "${1:-}" = "--optional" ]; then
   optional=1
+  shift
+  packages=("$@")
+elif [ "${1:-}" = "--required" ]; then
   shift
   packages=("$@")
 else

@@ -267,13 +267,6 @@ void ReadStep(const Reader& r, const json& v, const std::string& path, size_t k,
   ep->steps.push_back(std::move(s));
 }
 
-const ParamInfo* FindParam(std::string_view name) {
-  for (const ParamInfo& info : ParamTable()) {
-    if (info.name == name) return &info;
-  }
-  return nullptr;
-}
-
 }  // namespace
 
 namespace {
