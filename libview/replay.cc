@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "libio/atomic_file.h"
+#include "libio/files.h"
 #include "libsim/play_mode.h"
 #include "libview/templates.h"
 
@@ -36,7 +37,8 @@ double ParamValue(const std::vector<sim::RcgParam>& params, std::string_view nam
     const char* end = p.value.data() + p.value.size();
     const auto r = std::from_chars(p.value.data(), end, v);
     if (r.ec != std::errc() || r.ptr != end || !std::isfinite(v)) {
-      Bad(filename, "parameter " + p.name + " is not a number: '" + p.value + "'");
+      Bad(filename,
+          "parameter " + io::Clip(p.name) + " is not a number: '" + io::Clip(p.value) + "'");
     }
     return v;
   }
