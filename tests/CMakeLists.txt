@@ -57,7 +57,7 @@ endif()
 file(GLOB fuzz_target_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*_fuzz.cc)
 if(TARGET stormer_rl AND fuzz_target_srcs)
   add_executable(fuzz_replay_tests ${fuzz_target_srcs} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay_test.cc)
-  target_link_libraries(fuzz_replay_tests PRIVATE stormer_trace stormer_rl stormer_view GTest::gtest
+  target_link_libraries(fuzz_replay_tests PRIVATE stormer_trace stormer_rl stormer_view stormer_rcss GTest::gtest
                                                   GTest::gtest_main)
   target_compile_definitions(fuzz_replay_tests PRIVATE STORMER_SOURCE_DIR="${STORMER_ROOT}")
   set_target_properties(fuzz_replay_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY

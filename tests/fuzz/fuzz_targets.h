@@ -1,5 +1,6 @@
 // The fuzz targets: one entry point per input a user can hand stormer (conf files, net files,
-// checkpoints, trace-file lines, command text, .rcg logs, learning-curve CSV). Each takes the
+// checkpoints, trace-file lines, command text, .rcg logs, learning-curve CSV, and what
+// rcssserver sends the client). Each takes the
 // raw bytes, calls the parser and returns normally when the parser accepts the input or refuses
 // it with its documented exception; anything else (another exception, a broken invariant of an
 // accepted input, a crash, a sanitizer report) is a finding.
@@ -60,6 +61,9 @@ void FuzzRcg(std::string_view data);
 /// ParseCurveCsv (librl/learning_curve.h) with no extra columns or the skills' two (first byte
 /// chooses); FileError is documented.
 void FuzzCurveCsv(std::string_view data);
+/// A datagram from rcssserver through the client's parsers (rcss/protocol.h); rcss::ProtocolError
+/// is documented.
+void FuzzRcssMessage(std::string_view data);
 
 /// A target by name: the name is its folder under tests/fuzz/corpus/ and regressions/.
 struct FuzzTarget {
@@ -77,6 +81,7 @@ inline const std::vector<FuzzTarget>& FuzzTargets() {
       {"command", FuzzCommand},
       {"rcg", FuzzRcg},
       {"curve_csv", FuzzCurveCsv},
+      {"rcss_message", FuzzRcssMessage},
   };
   return targets;
 }
