@@ -15,6 +15,9 @@
 //   std::vector<double> InputScales() const;          the n++ input scale factor per feature
 //                                                     (METHODS.md 2.1), used by fresh nets.
 //   const sim::Params& params() const;                the physics.
+// Every move also satisfies skills::CycleMdp (move_world.h): Apply is its MoveCycle (what it
+// steps and every player's command) stepped in libsim, then Observe (the next state from the
+// stepped world), so that the same move can be played on another engine (the real server).
 // Optional (detected at compile time):
 //   std::optional<sim::Command> Shortcut(const State& s, double* cost) const;
 //                         an exact command the move can compute analytically (the kick's "quick

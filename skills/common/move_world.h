@@ -5,6 +5,8 @@
 // rest, such as the cycle counter, Step never reads with the referee off).
 #pragma once
 
+#include <array>
+#include <concepts>
 #include <cstdint>
 #include <span>
 
@@ -49,6 +51,48 @@ sim::Player StartPlayer(const sim::Params& params, sim::Side side, double body_r
 inline sim::StepEvents StepMoveWorld(const sim::Params& params, sim::WorldState* world,
                                      std::span<const sim::Command> commands, bool noise) {
   return sim::Step(params, world, commands, {.noise = noise, .referee = false});
+}
+
+/// One cycle of a move as what it steps: the move's player (index 0), a second player (index 1,
+/// an opponent, if not null), the ball, the time, and every player's command (the player's own
+/// first, then the second's by the move's rule, if it issues one). Apply steps exactly this in
+/// libsim; a transfer to another engine (the real server) sets up the same objects, sends the
+/// same commands and builds the next state with the move's Observe.
+struct MoveCycle {
+  const sim::Player* player = nullptr;
+  const sim::Player* second = nullptr;
+  sim::Ball ball;
+  int t = 0;
+  std::array<sim::Command, 2> commands;
+  int num_commands = 1;
+};
+
+/// A move MDP whose transition is a MoveCycle (every move): the members
+///   MoveCycle Cycle(const State& s, const sim::Command& c) const;
+///   void Observe(const State& s, const sim::Command& c, const sim::WorldState& after,
+///                const sim::StepEvents& events, bool noise, State* out) const;
+/// where `after` is the world once the cycle is stepped (players in MoveCycle order) and
+/// `events` the step's (StepEvents), and Apply is ApplyMoveCycle.
+template <typename M>
+concept CycleMdp = requires(const M& mdp, const typename M::State& s, const sim::Command& c,
+                            const sim::WorldState& after, const sim::StepEvents& events,
+                            typename M::State* out) {
+  { mdp.Cycle(s, c) } -> std::same_as<MoveCycle>;
+  { mdp.Observe(s, c, after, events, true, out) } -> std::same_as<void>;
+};
+
+/// A move's Apply: its cycle on the calling thread's scratch world (MoveScratchWorld, the RNG
+/// seeded with noise_seed when `noise`), stepped (StepMoveWorld), then Observe.
+template <CycleMdp M>
+void ApplyMoveCycle(const M& mdp, const typename M::State& s, const sim::Command& c, bool noise,
+                    uint64_t noise_seed, typename M::State* out) {
+  const MoveCycle cycle = mdp.Cycle(s, c);
+  sim::WorldState& w =
+      MoveScratchWorld(*cycle.player, cycle.second, cycle.ball, cycle.t, noise, noise_seed);
+  const sim::StepEvents events = StepMoveWorld(
+      mdp.params(), &w, std::span<const sim::Command>(cycle.commands.data(), cycle.num_commands),
+      noise);
+  mdp.Observe(s, c, w, events, noise, out);
 }
 
 }  // namespace stormer::skills

@@ -81,10 +81,19 @@ rl::Terminal DribbleMdp::ClassifyWorld(const sim::Ball& ball, const sim::Player&
 
 void DribbleMdp::Apply(const State& s, const sim::Command& command, bool noise, uint64_t noise_seed,
                        State* out) const {
-  sim::WorldState& w = MoveScratchWorld(s.player, nullptr, s.ball, s.t, noise, noise_seed);
-  StepMoveWorld(params_, &w, std::span<const sim::Command>(&command, 1), noise);
-  out->ball = w.ball;
-  out->player = w.players[0];
+  ApplyMoveCycle(*this, s, command, noise, noise_seed, out);
+}
+
+MoveCycle DribbleMdp::Cycle(const State& s, const sim::Command& command) const {
+  MoveCycle cycle{.player = &s.player, .ball = s.ball, .t = s.t};
+  cycle.commands[0] = command;
+  return cycle;
+}
+
+void DribbleMdp::Observe(const State& s, const sim::Command&, const sim::WorldState& after,
+                         const sim::StepEvents&, bool, State* out) const {
+  out->ball = after.ball;
+  out->player = after.players[0];
   out->target = s.target;
   out->t = s.t + 1;
   out->terminal = ClassifyWorld(out->ball, out->player, out->target);

@@ -32,6 +32,7 @@
 #include "libsim/params.h"
 #include "libsim/world_state.h"
 #include "skills/common/move_mdp.h"
+#include "skills/common/move_world.h"
 
 namespace stormer::skills {
 
@@ -86,6 +87,11 @@ class DribbleMdp {
   void Step(const State& s, int action, rl::Rng* rng, State* out) const;
   void Apply(const State& s, const sim::Command& command, bool noise, uint64_t noise_seed,
              State* out) const;
+  /// The cycle Apply steps, and the next state from the stepped world (skills::CycleMdp;
+  /// Apply is ApplyMoveCycle of these two).
+  MoveCycle Cycle(const State& s, const sim::Command& command) const;
+  void Observe(const State& s, const sim::Command& command, const sim::WorldState& after,
+               const sim::StepEvents& events, bool noise, State* out) const;
 
   rl::Terminal Classify(const State& s) const { return s.terminal; }
   /// S+ / S- / none of a situation.

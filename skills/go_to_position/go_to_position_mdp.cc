@@ -88,14 +88,22 @@ rl::Terminal GoToPositionMdp::Classify(const State& s) const {
 
 void GoToPositionMdp::Apply(const State& s, const sim::Command& c, bool noise, uint64_t seed,
                             State* out) const {
-  // The ball is parked far away at rest (it does not move and touches no one).
-  sim::Ball parked;
-  parked.pos = {0.0, -60.0};
-  sim::WorldState& w =
-      MoveScratchWorld(s.player, s.has_opponent ? &s.opponent : nullptr, parked, s.t, noise, seed);
-  StepMoveWorld(params_, &w, std::span<const sim::Command>(&c, 1), noise);
-  out->player = w.players[0];
-  out->opponent = s.has_opponent ? w.players[1] : s.opponent;
+  ApplyMoveCycle(*this, s, c, noise, seed, out);
+}
+
+MoveCycle GoToPositionMdp::Cycle(const State& s, const sim::Command& c) const {
+  // The ball is parked far away at rest (it does not move and touches no one); the opponent,
+  // if any, stands (no command).
+  MoveCycle cycle{.player = &s.player, .second = s.has_opponent ? &s.opponent : nullptr, .t = s.t};
+  cycle.ball.pos = {0.0, -60.0};
+  cycle.commands[0] = c;
+  return cycle;
+}
+
+void GoToPositionMdp::Observe(const State& s, const sim::Command&, const sim::WorldState& after,
+                              const sim::StepEvents&, bool noise, State* out) const {
+  out->player = after.players[0];
+  out->opponent = s.has_opponent ? after.players[1] : s.opponent;
   Finish(s, noise, out);
 }
 

@@ -94,13 +94,21 @@ sim::Command HoldBallMdp::ActionCommand(const State& s, int action) const {
 
 void HoldBallMdp::Apply(const State& s, const sim::Command& command, bool noise,
                         uint64_t noise_seed, State* out) const {
-  sim::WorldState& w = MoveScratchWorld(s.player, &s.opponent, s.ball, s.t, noise, noise_seed);
-  const sim::Command commands[2] = {command,
-                                    ChaserCommand(params_, s.opponent, s.ball, settings_.chaser)};
-  StepMoveWorld(params_, &w, std::span<const sim::Command>(commands, 2), noise);
-  out->ball = w.ball;
-  out->player = w.players[0];
-  out->opponent = w.players[1];
+  ApplyMoveCycle(*this, s, command, noise, noise_seed, out);
+}
+
+MoveCycle HoldBallMdp::Cycle(const State& s, const sim::Command& command) const {
+  MoveCycle cycle{.player = &s.player, .second = &s.opponent, .ball = s.ball, .t = s.t};
+  cycle.commands = {command, ChaserCommand(params_, s.opponent, s.ball, settings_.chaser)};
+  cycle.num_commands = 2;
+  return cycle;
+}
+
+void HoldBallMdp::Observe(const State& s, const sim::Command& command, const sim::WorldState& after,
+                          const sim::StepEvents&, bool noise, State* out) const {
+  out->ball = after.ball;
+  out->player = after.players[0];
+  out->opponent = after.players[1];
   Finish(s, sim::KickModelOf(params_, s.player, s.ball), command, noise, out);
 }
 

@@ -41,6 +41,7 @@
 #include "libsim/step.h"
 #include "libsim/world_state.h"
 #include "skills/common/move_mdp.h"
+#include "skills/common/move_world.h"
 #include "skills/hold_ball/chaser.h"
 
 namespace stormer::skills {
@@ -114,6 +115,11 @@ class HoldBallMdp {
   /// One cycle: the holder executes `command`, the opponent its chaser command of s.
   void Apply(const State& s, const sim::Command& command, bool noise, uint64_t noise_seed,
              State* out) const;
+  /// The cycle Apply steps, and the next state from the stepped world (skills::CycleMdp;
+  /// Apply is ApplyMoveCycle of these two).
+  MoveCycle Cycle(const State& s, const sim::Command& command) const;
+  void Observe(const State& s, const sim::Command& command, const sim::WorldState& after,
+               const sim::StepEvents& events, bool noise, State* out) const;
 
   rl::Terminal Classify(const State& s) const { return s.terminal; }
   /// Non-terminal model successors: P(the noisy step ends in S-).

@@ -109,10 +109,19 @@ std::optional<sim::Command> InterceptMdp::Shortcut(const State& s, double* cost)
 
 void InterceptMdp::Apply(const State& s, const sim::Command& c, bool noise, uint64_t seed,
                          State* out) const {
-  sim::WorldState& w = MoveScratchWorld(s.player, nullptr, s.ball, s.t, noise, seed);
-  StepMoveWorld(params_, &w, std::span<const sim::Command>(&c, 1), noise);
-  out->ball = w.ball;
-  out->player = w.players[0];
+  ApplyMoveCycle(*this, s, c, noise, seed, out);
+}
+
+MoveCycle InterceptMdp::Cycle(const State& s, const sim::Command& c) const {
+  MoveCycle cycle{.player = &s.player, .ball = s.ball, .t = s.t};
+  cycle.commands[0] = c;
+  return cycle;
+}
+
+void InterceptMdp::Observe(const State& s, const sim::Command&, const sim::WorldState& after,
+                           const sim::StepEvents&, bool, State* out) const {
+  out->ball = after.ball;
+  out->player = after.players[0];
   out->t = s.t + 1;
 }
 

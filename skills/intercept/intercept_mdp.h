@@ -41,6 +41,7 @@
 #include "libsim/params.h"
 #include "libsim/world_state.h"
 #include "skills/common/move_mdp.h"
+#include "skills/common/move_world.h"
 
 namespace stormer::skills {
 
@@ -123,6 +124,11 @@ class InterceptMdp {
   /// One cycle under any command; noise on iff `noise`.
   void Apply(const State& s, const sim::Command& command, bool noise, uint64_t noise_seed,
              State* out) const;
+  /// The cycle Apply steps, and the next state from the stepped world (skills::CycleMdp;
+  /// Apply is ApplyMoveCycle of these two).
+  MoveCycle Cycle(const State& s, const sim::Command& command) const;
+  void Observe(const State& s, const sim::Command& command, const sim::WorldState& after,
+               const sim::StepEvents& events, bool noise, State* out) const;
 
   /// S+ / S- from the geometry of s (see the file comment).
   rl::Terminal Classify(const State& s) const;

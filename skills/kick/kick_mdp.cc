@@ -173,12 +173,20 @@ bool KickMdp::IsSuccess(const State& s, sim::Vec2 u) const {
 
 void KickMdp::Transition(const State& s, const sim::Command& c, bool noise, uint64_t seed,
                          State* out) const {
-  sim::WorldState& w = MoveScratchWorld(s.player, nullptr, s.ball, s.t, noise, seed);
-  const sim::StepEvents ev =
-      StepMoveWorld(params_, &w, std::span<const sim::Command>(&c, 1), noise);
-  out->ball = w.ball;
-  out->player = w.players[0];
-  Finish(s, sim::KickModelOf(params_, s.player, s.ball), c, ev, noise, out);
+  ApplyMoveCycle(*this, s, c, noise, seed, out);
+}
+
+MoveCycle KickMdp::Cycle(const State& s, const sim::Command& command) const {
+  MoveCycle cycle{.player = &s.player, .ball = s.ball, .t = s.t};
+  cycle.commands[0] = command;
+  return cycle;
+}
+
+void KickMdp::Observe(const State& s, const sim::Command& command, const sim::WorldState& after,
+                      const sim::StepEvents& events, bool noise, State* out) const {
+  out->ball = after.ball;
+  out->player = after.players[0];
+  Finish(s, sim::KickModelOf(params_, s.player, s.ball), command, events, noise, out);
 }
 
 void KickMdp::Successors(const State& s, int first, int count, State* out) const {

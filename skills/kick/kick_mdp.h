@@ -26,6 +26,7 @@
 #include "libsim/step.h"
 #include "libsim/world_state.h"
 #include "skills/common/move_mdp.h"
+#include "skills/common/move_world.h"
 
 namespace stormer::skills {
 
@@ -144,6 +145,11 @@ class KickMdp {
   /// Applies a command (any kick/turn, not only the grid's) from s; noise on iff `noise`.
   void Apply(const State& s, const sim::Command& command, bool noise, uint64_t noise_seed,
              State* out) const;
+  /// The cycle Apply steps, and the next state from the stepped world (skills::CycleMdp;
+  /// Apply is ApplyMoveCycle of these two).
+  MoveCycle Cycle(const State& s, const sim::Command& command) const;
+  void Observe(const State& s, const sim::Command& command, const sim::WorldState& after,
+               const sim::StepEvents& events, bool noise, State* out) const;
 
   rl::Terminal Classify(const State& s) const { return s.terminal; }
   /// The expected cost of entering terminal s: 1 on S-; on S+ 0 for a real transition and, for

@@ -91,11 +91,20 @@ sim::Command StopBallMdp::ActionCommand(const State& s, int action) const {
 
 void StopBallMdp::Transition(const State& s, const sim::Command& c, bool noise, uint64_t seed,
                              State* out) const {
-  sim::WorldState& w = MoveScratchWorld(s.player, nullptr, s.ball, s.t, noise, seed);
-  StepMoveWorld(params_, &w, std::span<const sim::Command>(&c, 1), noise);
-  out->ball = w.ball;
-  out->player = w.players[0];
-  Finish(s, c, noise, out);
+  ApplyMoveCycle(*this, s, c, noise, seed, out);
+}
+
+MoveCycle StopBallMdp::Cycle(const State& s, const sim::Command& command) const {
+  MoveCycle cycle{.player = &s.player, .ball = s.ball, .t = s.t};
+  cycle.commands[0] = command;
+  return cycle;
+}
+
+void StopBallMdp::Observe(const State& s, const sim::Command& command, const sim::WorldState& after,
+                          const sim::StepEvents&, bool noise, State* out) const {
+  out->ball = after.ball;
+  out->player = after.players[0];
+  Finish(s, command, noise, out);
 }
 
 void StopBallMdp::Successors(const State& s, int first, int count, State* out) const {
