@@ -28,20 +28,30 @@ void ServerCycleWorld(const sim::Params& params, const skills::MoveCycle& cycle,
   events->ball_vel_after_accel = after->ball.vel / params.ball_decay;
 }
 
-void PlaceMoveCycle(Session* session, const skills::MoveCycle& cycle) {
-  session->Trainer(TrainerMoveBall(cycle.ball.pos, cycle.ball.vel));
-  const sim::Player& p = *cycle.player;
-  session->Trainer(
-      TrainerMovePlayer(session->team(p.side), p.unum, p.pos, sim::Rad2Deg(p.body), p.vel));
-  if (cycle.second != nullptr) {
-    const sim::Player& q = *cycle.second;
-    session->Trainer(
-        TrainerMovePlayer(session->team(q.side), q.unum, q.pos, sim::Rad2Deg(q.body), q.vel));
+void ServerMoveEngine::Begin(const skills::MoveCycle& first) {
+  session_->AwaitCycle();  // the think phase the start is placed in
+  session_->Trainer(TrainerMoveBall(first.ball.pos, first.ball.vel));
+  const sim::Player& p = *first.player;
+  session_->Trainer(
+      TrainerMovePlayer(session_->team(p.side), p.unum, p.pos, sim::Rad2Deg(p.body), p.vel));
+  if (first.second != nullptr) {
+    const sim::Player& q = *first.second;
+    session_->Trainer(
+        TrainerMovePlayer(session_->team(q.side), q.unum, q.pos, sim::Rad2Deg(q.body), q.vel));
   } else {
-    session->Trainer(
-        TrainerMovePlayer(session->team(sim::Side::kRight), 1, kParkedPlayer, 0.0, {0.0, 0.0}));
+    session_->Trainer(
+        TrainerMovePlayer(session_->team(sim::Side::kRight), 1, kParkedPlayer, 0.0, {0.0, 0.0}));
   }
-  session->Trainer("(recover)");
+  session_->Trainer("(recover)");
+}
+
+void ServerMoveEngine::Step(const skills::MoveCycle& cycle, sim::WorldState* after,
+                            sim::StepEvents* events) {
+  session_->Send(0, cycle.commands[0]);
+  if (cycle.second != nullptr && cycle.num_commands > 1) session_->Send(1, cycle.commands[1]);
+  session_->Done();
+  const Cycle seen = session_->AwaitCycle();
+  ServerCycleWorld(session_->params(), cycle, seen.fullstate.at(0), after, events);
 }
 
 }  // namespace stormer::rcss

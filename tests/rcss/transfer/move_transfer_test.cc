@@ -34,10 +34,11 @@ struct Agreement {
 
 template <typename M, typename P>
 Agreement Compare(Session* session, const M& mdp, P* policy, int episodes) {
+  ServerMoveEngine engine(session);
   Agreement a;
   for (const auto& start : rl::HeldOutStarts(mdp, 1, episodes)) {
     const skills::MoveEpisode sim_run = skills::RunMoveEpisode(mdp, policy, start, 1);
-    const skills::MoveEpisode server_run = RunMoveEpisodeOnServer(session, mdp, policy, start);
+    const skills::MoveEpisode server_run = skills::RunMoveEpisodeWith(mdp, policy, start, &engine);
     ++a.n;
     a.successes_sim += sim_run.success;
     a.successes_server += server_run.success;
