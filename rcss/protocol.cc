@@ -77,8 +77,15 @@ void ReadBall(const sim::Sexp& b, SeenWorld* w) {
   w->ball_vel = {Number(b, 3, "ball vx"), Number(b, 4, "ball vy")};
 }
 
-// The optional trailing flags of a player entry: k / t / f, y / r.
-void ReadFlags(const sim::Sexp& e, size_t from, SeenPlayer* p) {
+// The optional trailing flags of a player entry: k / t / f, y / r. They follow the neck (item
+// 6), an arm's two numbers if it points, and the (focus_point ..) and (stamina ..) groups.
+void ReadFlags(const sim::Sexp& e, SeenPlayer* p) {
+  size_t from = 7;
+  while (from < e.items.size() && e.items[from].is_atom() && !e.items[from].text.empty() &&
+         (std::isdigit(static_cast<unsigned char>(e.items[from].text[0])) ||
+          e.items[from].text[0] == '-')) {
+    ++from;
+  }
   for (size_t i = from; i < e.items.size(); ++i) {
     const sim::Sexp& f = e.items[i];
     if (!f.is_atom()) continue;  // (focus_point ..), (stamina ..)
@@ -241,14 +248,7 @@ SeenWorld ParseFullState(const sim::Sexp& m) {
         p.recovery = Number(*s, 3, "recovery");
         p.capacity = Number(*s, 4, "capacity");
       }
-      // an arm that points: two numbers after the neck
-      size_t flags = 7;
-      while (flags < g.items.size() && g.items[flags].is_atom() &&
-             (std::isdigit(static_cast<unsigned char>(g.items[flags].text[0])) ||
-              g.items[flags].text[0] == '-')) {
-        ++flags;
-      }
-      ReadFlags(g, flags, &p);
+      ReadFlags(g, &p);
       w.players.push_back(p);
     }
     // (vmode ..), (count ..), (arm ..) and anything a newer server adds: not needed
@@ -281,13 +281,7 @@ SeenWorld ParseSeeGlobal(const sim::Sexp& m, std::string_view team_l) {
       p.vel = {Number(g, 3, "vx"), Number(g, 4, "vy")};
       p.body_deg = Number(g, 5, "body");
       p.neck_deg = Number(g, 6, "neck");
-      size_t flags = 7;
-      while (flags < g.items.size() && g.items[flags].is_atom() &&
-             (std::isdigit(static_cast<unsigned char>(g.items[flags].text[0])) ||
-              g.items[flags].text[0] == '-')) {
-        ++flags;
-      }
-      ReadFlags(g, flags, &p);
+      ReadFlags(g, &p);
       w.players.push_back(p);
     }
     // goals ((g l) X Y) and flags: fixed, not needed
