@@ -187,7 +187,6 @@ void Session::Start() {
     }
   }
   started_ = true;
-  cycle_ = start;
 }
 
 Cycle Session::AwaitCycle() {
@@ -212,7 +211,6 @@ Cycle Session::AwaitCycle() {
   }
   for (Client& p : players_) cycle.fullstate.push_back(*p.seen);
   cycle.global = trainer_->seen;
-  cycle_ = cycle.time;
   return cycle;
 }
 

@@ -104,7 +104,6 @@ class Session {
   std::vector<Client> players_;
   std::optional<Client> trainer_;
   bool started_ = false;
-  int cycle_ = -1;  // the lockstep's current cycle
 };
 
 }  // namespace stormer::rcss

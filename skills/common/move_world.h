@@ -67,6 +67,14 @@ struct MoveCycle {
   int num_commands = 1;
 };
 
+/// The cycle of a one-player move: `player` issues `command`, the ball rolls, nobody else.
+inline MoveCycle OnePlayerCycle(const sim::Player& player, const sim::Ball& ball, int t,
+                                const sim::Command& command) {
+  MoveCycle cycle{.player = &player, .ball = ball, .t = t};
+  cycle.commands[0] = command;
+  return cycle;
+}
+
 /// A move MDP whose transition is a MoveCycle (every move): the members
 ///   MoveCycle Cycle(const State& s, const sim::Command& c) const;
 ///   void Observe(const State& s, const sim::Command& c, const sim::WorldState& after,

@@ -85,9 +85,7 @@ void DribbleMdp::Apply(const State& s, const sim::Command& command, bool noise, 
 }
 
 MoveCycle DribbleMdp::Cycle(const State& s, const sim::Command& command) const {
-  MoveCycle cycle{.player = &s.player, .ball = s.ball, .t = s.t};
-  cycle.commands[0] = command;
-  return cycle;
+  return OnePlayerCycle(s.player, s.ball, s.t, command);
 }
 
 void DribbleMdp::Observe(const State& s, const sim::Command&, const sim::WorldState& after,

@@ -113,9 +113,7 @@ void InterceptMdp::Apply(const State& s, const sim::Command& c, bool noise, uint
 }
 
 MoveCycle InterceptMdp::Cycle(const State& s, const sim::Command& c) const {
-  MoveCycle cycle{.player = &s.player, .ball = s.ball, .t = s.t};
-  cycle.commands[0] = c;
-  return cycle;
+  return OnePlayerCycle(s.player, s.ball, s.t, c);
 }
 
 void InterceptMdp::Observe(const State& s, const sim::Command&, const sim::WorldState& after,

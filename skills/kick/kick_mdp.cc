@@ -177,9 +177,7 @@ void KickMdp::Transition(const State& s, const sim::Command& c, bool noise, uint
 }
 
 MoveCycle KickMdp::Cycle(const State& s, const sim::Command& command) const {
-  MoveCycle cycle{.player = &s.player, .ball = s.ball, .t = s.t};
-  cycle.commands[0] = command;
-  return cycle;
+  return OnePlayerCycle(s.player, s.ball, s.t, command);
 }
 
 void KickMdp::Observe(const State& s, const sim::Command& command, const sim::WorldState& after,

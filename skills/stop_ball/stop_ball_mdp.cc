@@ -95,9 +95,7 @@ void StopBallMdp::Transition(const State& s, const sim::Command& c, bool noise, 
 }
 
 MoveCycle StopBallMdp::Cycle(const State& s, const sim::Command& command) const {
-  MoveCycle cycle{.player = &s.player, .ball = s.ball, .t = s.t};
-  cycle.commands[0] = command;
-  return cycle;
+  return OnePlayerCycle(s.player, s.ball, s.t, command);
 }
 
 void StopBallMdp::Observe(const State& s, const sim::Command& command, const sim::WorldState& after,

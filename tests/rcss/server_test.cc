@@ -14,16 +14,10 @@
 #include "libsim/step.h"
 #include "rcss/protocol.h"
 #include "rcss/session.h"
+#include "tests/rcss/server_skip.h"
 
 namespace stormer::rcss {
 namespace {
-
-#define SKIP_WITHOUT_SERVER(binary)                                                          \
-  const std::string binary = FindServer();                                                   \
-  if (binary.empty()) {                                                                      \
-    GTEST_SKIP() << "rcssserver not built (scripts/rcssserver.sh, or set RCSS_SERVER): the " \
-                    "integration tests against the real server are skipped";                 \
-  }
 
 bool Near(double a, double b) { return std::fabs(a - b) <= 1e-5 * std::max(1.0, std::fabs(b)); }
 

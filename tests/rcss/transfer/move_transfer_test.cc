@@ -16,16 +16,10 @@
 #include "skills/kick/kick_def.h"
 #include "skills/kick/kick_mdp.h"
 #include "skills/kick/kick_policy.h"
+#include "tests/rcss/server_skip.h"
 
 namespace stormer::rcss {
 namespace {
-
-#define SKIP_WITHOUT_SERVER(binary)                                                          \
-  const std::string binary = FindServer();                                                   \
-  if (binary.empty()) {                                                                      \
-    GTEST_SKIP() << "rcssserver not built (scripts/rcssserver.sh, or set RCSS_SERVER): the " \
-                    "integration tests against the real server are skipped";                 \
-  }
 
 struct Agreement {
   int n = 0, agree = 0, successes_server = 0, successes_sim = 0;
