@@ -8,7 +8,7 @@ endfunction()
 
 stormer_app(trace-check trace_check.cc stormer_trace)
 stormer_app(benchmark benchmark.cc stormer_sim_bench stormer_skills stormer_tactics
-            nlohmann_json::nlohmann_json)
+            stormer_transfer nlohmann_json::nlohmann_json)
 stormer_app(demo demo.cc stormer_sim stormer_rl)
 stormer_app(replay replay.cc stormer_view stormer_rl)
 stormer_app(train-kick train_kick.cc stormer_skills)

@@ -13,6 +13,12 @@
 //   (skills/common/skill_bench.h); `--variants 2.5,3.0 --presets v19` subsets.
 // - `--train NAME|all` times learning: per variant, seconds from a fresh net to the move's target
 //   rate (or --target) on the held-out progress set, under --preset.
+// - `--skill NAME|all --server PATH|auto` plays the same rows on the real rcssserver too (it
+//   starts its own on free loopback ports; auto: $RCSS_SERVER or build/rcssserver, built by
+//   scripts/rcssserver.sh): each row in libsim and on the server side by side (column engine),
+//   with episodes per second; `--noise off` runs the server without noise and counts the
+//   episodes that end as libsim's noise-free run (column agree). Ctrl-C stops after the current
+//   episode and prints the rows so far (exit 130).
 // - `--decide NAME|all` times the learned skills' decisions per second on one core.
 // - `--soak` plays long refereed 2v2 and 11v11 games under random legal and illegal commands
 //   for --cycles cycles, checking the simulator's invariants every cycle (libsim/soak.h); prints
@@ -23,6 +29,7 @@
 // Exit codes: 0 ok, 2 bad input (flags, preset, a missing or mismatched net file), 1 other.
 #include <omp.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -36,6 +43,8 @@
 #include "libsim/bench/sim_rows.h"
 #include "libsim/params.h"
 #include "libsim/soak.h"
+#include "rcss/server.h"
+#include "rcss/transfer/skill_transfer.h"
 #include "skills/skill_table.h"
 #include "tactics/attack_bench.h"
 
@@ -128,6 +137,56 @@ Section SkillSection(const stormer::skills::SkillDef& def,
                 def.name.c_str(), bench.episodes, static_cast<unsigned long long>(bench.test_set));
   s.heading = buf;
   return s;
+}
+
+// The skill rows in libsim and on the real server (rcss/transfer/skill_transfer.h), one section
+// per skill; progress on stderr.
+std::vector<Section> ServerSkillSections(const std::vector<const stormer::skills::SkillDef*>& defs,
+                                         const stormer::skills::SkillBenchSettings& bench,
+                                         const std::string& server, bool noise, bool* stopped) {
+  namespace skills = stormer::skills;
+  using Clock = std::chrono::steady_clock;
+  stormer::rcss::ServerSkillBenchSettings on;
+  on.binary = stormer::rcss::FindServer(server == "auto" ? "" : server);
+  on.noise = noise;
+  on.stop = &stormer::apps::StopFlag();
+  Clock::time_point last = Clock::now();
+  on.progress = [&last](const std::string& row, int done, int total) {
+    const Clock::time_point now = Clock::now();
+    if (done == total || now - last > std::chrono::seconds(5)) {
+      std::fprintf(stderr, "benchmark: %s on rcssserver: %d / %d episodes\n", row.c_str(), done,
+                   total);
+      last = now;
+    }
+  };
+  stormer::apps::InstallStopOnSigint(
+      "benchmark: stopping after this episode (Ctrl-C again quits at once)\n");
+  const stormer::rcss::ServerSkillBenchReport report =
+      stormer::rcss::RunSkillBenchmarkOnServer(defs, bench, on);
+  *stopped = report.stopped;
+  std::vector<Section> sections;
+  for (size_t i = 0; i < report.skills.size(); ++i) {
+    Section s;
+    s.notes = report.skills[i].notes;
+    for (const skills::SkillBenchRow& r : report.skills[i].rows) {
+      s.rows.push_back(skills::ResultRow(r));
+    }
+    char buf[768];
+    std::snprintf(
+        buf, sizeof buf,
+        "benchmark --skill %s --server: %d held-out starts per row (set %llu), greedy "
+        "policies, the server's physics (noise %s) in libsim and on rcssserver %s; agree: "
+        "episodes ending on the server as in libsim (same outcome, same cycles); episodes/s: "
+        "wall time of the row (libsim on %d threads)%s\n",
+        defs[i]->name.c_str(), bench.episodes, static_cast<unsigned long long>(bench.test_set),
+        noise ? "on" : "off", on.binary.c_str(), omp_get_max_threads(),
+        report.stopped && i + 1 == report.skills.size()
+            ? "; interrupted: rows hold the episodes played"
+            : "");
+    s.heading = buf;
+    sections.push_back(std::move(s));
+  }
+  return sections;
 }
 
 Section DecideSection(const std::vector<const stormer::skills::SkillDef*>& defs,
@@ -309,6 +368,16 @@ int main(int argc, char** argv) {
                  "set never used in training or progress)")
       ->check(CLI::Range(uint64_t{0}, uint64_t{1} << 32))
       ->capture_default_str();
+  std::string server;
+  std::string noise = "on";
+  app.add_option("--server", server,
+                 "--skill: also play every row on the real rcssserver at PATH (auto: "
+                 "$RCSS_SERVER or build/rcssserver from scripts/rcssserver.sh)");
+  app.add_option("--noise", noise,
+                 "--server: on, or off (a noise-free server; each episode checked against "
+                 "libsim's)")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
   app.add_option("--nets-dir", bench.nets_dir, "--skill: net directory (default data/nets)");
   app.add_flag("--allow-missing", bench.allow_missing,
                "--skill: skip the learned row of a missing net instead of failing");
@@ -341,6 +410,12 @@ int main(int argc, char** argv) {
         (bench_skills.size() > 1 || train_skills.size() > 1)) {
       throw std::invalid_argument("--variants: name one skill, not all");
     }
+    if (!server.empty() && bench_skills.empty()) {
+      throw std::invalid_argument(
+          "--server: only with --skill so far (the attack on the server is not built yet)");
+    }
+    if (server.empty() && noise != "on") throw std::invalid_argument("--noise: only with --server");
+    if (!server.empty() && app.count("--presets") == 0) bench.presets = {"v19"};
     if (tactics_rows) {
       attack.tasks = apps::ListFlag(tasks, "--tasks", /*allow_empty=*/false);
       attack.defenders = apps::ListFlag(defenders, "--defenders", /*allow_empty=*/false);
@@ -381,7 +456,16 @@ int main(int argc, char** argv) {
     };
     if (tactics_rows) emit(TacticsSection(attack));
     if (sim) emit(SimSection(preset, settings, bench, decide_seconds));
-    for (const skills::SkillDef* def : bench_skills) emit(SkillSection(*def, bench));
+    if (!server.empty()) {
+      bool stopped = false;
+      for (const Section& section :
+           ServerSkillSections(bench_skills, bench, server, noise == "on", &stopped)) {
+        emit(section);
+      }
+      if (stopped) exit_code = 130;
+    } else {
+      for (const skills::SkillDef* def : bench_skills) emit(SkillSection(*def, bench));
+    }
     if (!decide_skills.empty()) emit(DecideSection(decide_skills, bench, decide_seconds));
     std::vector<skills::TrainBenchRow> all_train;
     for (const skills::SkillDef* def : train_skills) {

@@ -651,6 +651,15 @@ std::string ParamsToConf(const Params& params) {
   return out;
 }
 
+std::vector<std::string> ParamDifferences(const Params& a, const Params& b) {
+  std::vector<std::string> out;
+  for (const Entry& e : Entries()) {
+    const std::string va = FormatValue(a, e), vb = FormatValue(b, e);
+    if (va != vb) out.push_back(std::string(e.info.name) + " " + va + " / " + vb);
+  }
+  return out;
+}
+
 uint64_t ParamsHash(const Params& params) {
   uint64_t h = 0xCBF29CE484222325ULL;
   auto add = [&h](std::string_view s) {

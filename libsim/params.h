@@ -103,6 +103,10 @@ bool SetParam(Params* params, std::string_view name, std::string_view value, std
 /// read back exactly). Throws ParamsError for an unknown name.
 std::string GetParam(const Params& params, std::string_view name);
 
+/// The parameters whose values differ between `a` and `b`, in ParamTable() order, each as
+/// "name a-value / b-value" (GetParam's text); empty when they are equal.
+std::vector<std::string> ParamDifferences(const Params& a, const Params& b);
+
 /// Applies rcssserver conf-file text to *params. Accepted lines: blank, comments (`#` or
 /// `//` to end of line), and `[server::|player::]name = value` or `name : value`; LF or CRLF
 /// line ends, and a UTF-8 byte-order mark at the start is skipped. Throws

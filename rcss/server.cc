@@ -146,8 +146,23 @@ std::vector<std::string> ServerArguments(const ServerOptions& o, uint16_t port, 
       a.emplace_back(s);
     }
   }
+  if (o.random_seed >= 0) a.push_back("player::random_seed=" + std::to_string(o.random_seed));
   a.insert(a.end(), o.extra.begin(), o.extra.end());
   return a;
+}
+
+sim::Params WithServerArguments(sim::Params params, const std::vector<std::string>& arguments) {
+  for (const std::string& a : arguments) {
+    const size_t colons = a.find("::"), eq = a.find('=');
+    if (colons == std::string::npos || eq == std::string::npos || eq < colons) continue;
+    const std::string name = a.substr(colons + 2, eq - colons - 2);
+    if (sim::FindParam(name) == nullptr) continue;
+    std::string error;
+    if (!sim::SetParam(&params, name, a.substr(eq + 1), &error)) {
+      throw ServerError("server argument " + a + ": " + error);
+    }
+  }
+  return params;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -175,10 +190,12 @@ ServerProcess ServerProcess::Start(const ServerOptions& options) {
     s.olcoach_port_ = FreePort();
   } while (s.olcoach_port_ == s.port_ || s.olcoach_port_ == s.coach_port_);
 
-  std::vector<std::string> args = {options.binary};
-  for (const std::string& a : ServerArguments(options, s.port_, s.coach_port_, s.olcoach_port_)) {
-    args.push_back(a);
-  }
+  s.arguments_ = ServerArguments(options, s.port_, s.coach_port_, s.olcoach_port_);
+  // The server runs in its folder: a relative path is made absolute first.
+  std::error_code ec;
+  const std::string binary = std::filesystem::absolute(options.binary, ec).string();
+  std::vector<std::string> args = {binary};
+  for (const std::string& a : s.arguments_) args.push_back(a);
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -202,8 +219,7 @@ ServerProcess ServerProcess::Start(const ServerOptions& options) {
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
   posix_spawn_file_actions_addchdir_np(&fa, s.dir_.c_str());
-  const int err =
-      ::posix_spawn(&s.pid_, options.binary.c_str(), &fa, nullptr, argv.data(), envp.data());
+  const int err = ::posix_spawn(&s.pid_, binary.c_str(), &fa, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&fa);
   if (err != 0) {
     s.pid_ = -1;
@@ -230,6 +246,7 @@ ServerProcess& ServerProcess::operator=(ServerProcess&& o) noexcept {
     olcoach_port_ = o.olcoach_port_;
     dir_ = std::move(o.dir_);
     log_path_ = std::move(o.log_path_);
+    arguments_ = std::move(o.arguments_);
     o.pid_ = -1;
     o.dir_.clear();
   }

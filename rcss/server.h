@@ -16,6 +16,8 @@
 #include <string_view>
 #include <vector>
 
+#include "libsim/params.h"
+
 namespace stormer::rcss {
 
 /// The server is missing, refused us, died or stopped answering; what() is one line.
@@ -61,15 +63,25 @@ struct ServerOptions {
   std::string binary;    // the rcssserver executable (FindServer)
   bool noise = true;     // false: ball_rand, player_rand, kick_rand 0 and no wind
   bool referee = false;  // coach_w_referee: goals, outs and restarts by the server's referee
+  // player::random_seed, the seed of the heterogeneous player types (the same types on every
+  // run; negative: the server's default, -1, seeds them from the clock). The server's noise has
+  // no seed to set: rcssserver 19 seeds it from the clock, so noisy runs differ run to run.
+  int random_seed = 1;
   std::vector<std::string> extra;  // further server::/player:: options, "server::name=value"
   double start_timeout_s = 10.0;   // for the server to answer its first client
 };
 
 /// The options every run uses (../shared/rcssserver/README.md, "Run it the way a test should"):
 /// synch mode, fullstate for both sides, the trainer on, no halves, offside or auto mode, no logs,
-/// allow_mult_default_type; the ports; then noise and referee as asked, then `extra`.
+/// allow_mult_default_type; the ports; then noise, referee and the random seed as asked, then
+/// `extra`.
 std::vector<std::string> ServerArguments(const ServerOptions& options, uint16_t port,
                                          uint16_t coach_port, uint16_t olcoach_port);
+
+/// `params` with every "server::name=value" / "player::name=value" argument of `arguments` that
+/// names a parameter libsim knows applied: the physics a server started so should report.
+/// ServerError for a value libsim refuses.
+sim::Params WithServerArguments(sim::Params params, const std::vector<std::string>& arguments);
 
 /// A running server (a child process): started on free loopback ports with a fresh
 /// configuration folder (RCSS_CONF_DIR and HOME point there, so nothing in ~/ is touched), its
@@ -90,6 +102,8 @@ class ServerProcess {
   uint16_t port() const { return port_; }              // players
   uint16_t coach_port() const { return coach_port_; }  // the trainer
   pid_t pid() const { return pid_; }
+  /// The arguments it was started with (ServerArguments), without the binary.
+  const std::vector<std::string>& arguments() const { return arguments_; }
   /// False once the process has exited (reaped).
   bool Alive();
   /// ServerError "rcssserver (pid N) exited with code C: LAST LINE" if it is no longer running.
@@ -106,6 +120,7 @@ class ServerProcess {
   uint16_t port_ = 0, coach_port_ = 0, olcoach_port_ = 0;
   std::string dir_;       // the configuration folder (removed at Stop)
   std::string log_path_;  // the server's stdout and stderr
+  std::vector<std::string> arguments_;
 };
 
 }  // namespace stormer::rcss

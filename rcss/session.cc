@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
+#include <thread>
 
 namespace stormer::rcss {
 namespace {
@@ -168,6 +169,11 @@ void Session::Start() {
   }
   Trainer("(eye on)");
   Trainer(TrainerChangeMode(sim::PlayMode::kPlayOn));
+  EnterLockstep();
+  started_ = true;
+}
+
+void Session::EnterLockstep() {
   // Lockstep from a cycle T a little ahead: answer every think before T, hold those of T.
   // (The server steps as fast as the thinks are answered now: never wait for a quiet moment.)
   int latest = 0;
@@ -186,11 +192,47 @@ void Session::Start() {
                         ") did not reach cycle " + std::to_string(start) + " with every client");
     }
   }
-  started_ = true;
+}
+
+Session::~Session() {
+  if (idle_.joinable()) {
+    idle_stop_ = true;
+    idle_.join();
+  }
+}
+
+void Session::Idle() {
+  if (!started_) throw std::logic_error("rcss session: Idle before Start");
+  if (idle_.joinable()) return;
+  idle_stop_ = false;
+  idle_error_ = nullptr;
+  idle_ = std::thread([this] {
+    try {
+      while (!idle_stop_) {
+        Pump(/*answer_before=*/1 << 30, /*quiet_ms=*/1);
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+    } catch (...) {
+      idle_error_ = std::current_exception();
+    }
+  });
+}
+
+void Session::Resume() {
+  if (!idle_.joinable()) return;
+  idle_stop_ = true;
+  idle_.join();
+  if (idle_error_) {
+    const std::exception_ptr e = idle_error_;
+    idle_error_ = nullptr;
+    std::rethrow_exception(e);
+  }
+  EnterLockstep();
 }
 
 Cycle Session::AwaitCycle() {
   if (!started_) throw std::logic_error("rcss session: AwaitCycle before Start");
+  Resume();
   std::vector<Client*> all;
   for (Client& p : players_) all.push_back(&p);
   all.push_back(&*trainer_);
@@ -215,6 +257,7 @@ Cycle Session::AwaitCycle() {
 }
 
 void Session::Trainer(std::string_view command) {
+  Resume();
   Client& t = *trainer_;
   t.socket.SendTo(t.server_port, command);
   for (;;) {
@@ -229,12 +272,14 @@ void Session::Trainer(std::string_view command) {
 }
 
 void Session::Send(int player, const sim::Command& command) {
+  Resume();
   Client& p = players_.at(static_cast<size_t>(player));
   const std::string text = PlayerCommand(command);
   if (!text.empty()) p.socket.SendTo(p.server_port, text);
 }
 
 void Session::Done() {
+  Resume();
   for (Client& p : players_) {
     p.socket.SendTo(p.server_port, rcss::Done());
     p.think_pending = false;

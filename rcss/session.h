@@ -20,9 +20,12 @@
 // a ServerError naming the client and the cycle.
 #pragma once
 
+#include <atomic>
+#include <exception>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "libsim/command.h"
@@ -49,6 +52,9 @@ class Session {
   };
   Session(ServerProcess* server, Settings settings);
   explicit Session(ServerProcess* server) : Session(server, Settings()) {}
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
 
   /// Connects a player (ServerError / ProtocolError if refused); returns its index. The first
   /// player's parameter messages define params() and types().
@@ -64,6 +70,13 @@ class Session {
   const std::string& team(sim::Side side) const {
     return side == sim::Side::kLeft ? settings_.team_l : settings_.team_r;
   }
+
+  /// Lets the server run on while this thread does other work: a background thread answers
+  /// every (think) (about 40 cycles a second, the sensors dropped), since a synch-mode server
+  /// waits 1.25 s at most for an answer and quits after 20 cycles missed in a row. The next
+  /// AwaitCycle, Trainer, Send or Done stops it and enters the lockstep again in a fresh cycle
+  /// (as Start does); an error the thread met (a dead server) is thrown there.
+  void Idle();
 
   /// Waits for the next cycle's (think) of every client and returns their sensors.
   Cycle AwaitCycle();
@@ -95,6 +108,10 @@ class Session {
   // `answer_before` at once; returns when nothing arrives within `quiet_ms` (or after the
   // time limit of one message).
   void Pump(int answer_before, int quiet_ms);
+  // Answers thinks until every client holds an unanswered (think) of one cycle a little ahead.
+  void EnterLockstep();
+  // Stops the Idle thread (if running), rethrows its error, and enters the lockstep again.
+  void Resume();
 
   ServerProcess* server_;
   Settings settings_;
@@ -104,6 +121,9 @@ class Session {
   std::vector<Client> players_;
   std::optional<Client> trainer_;
   bool started_ = false;
+  std::thread idle_;
+  std::atomic<bool> idle_stop_{false};
+  std::exception_ptr idle_error_;
 };
 
 }  // namespace stormer::rcss

@@ -4,6 +4,10 @@
 // skills/ knows only this interface, so the server client can sit above it.
 #pragma once
 
+#include <functional>
+#include <memory>
+#include <vector>
+
 #include "libsim/step.h"
 #include "libsim/world_state.h"
 #include "skills/common/move_eval.h"
@@ -22,15 +26,18 @@ class MoveEngine {
   /// Steps one cycle (its objects as the engine holds them, its commands) and returns the world
   /// after it (players in MoveCycle order) and the step's events as far as the engine shows them.
   virtual void Step(const MoveCycle& cycle, sim::WorldState* after, sim::StepEvents* events) = 0;
+  /// The episode is over (after its last Step): whatever runs between episodes (other
+  /// evaluations, minutes of them) may follow; the server lets its clock run on meanwhile.
+  virtual void End() {}
 };
 
 /// One episode of `policy` from `start` with `engine` stepping the cycles: the same loop as
 /// RunMoveEpisode (S+ / S- / MaxSteps), each next state the move's Observe of the engine's world
 /// (noise=true: a real transition, no model pricing).
 template <MoveMdp M>
-requires CycleMdp<M> MoveEpisode RunMoveEpisodeWith(const M& mdp,
-                                                    MovePolicy<typename M::State>* policy,
-                                                    typename M::State s, MoveEngine* engine) {
+requires CycleMdp<M> MoveEpisode RunMoveEpisodeWith(
+    const M& mdp, MovePolicy<typename M::State>* policy, typename M::State s, MoveEngine* engine,
+    const std::function<bool(const typename M::State&)>& secondary = {}) {
   MoveEpisode e;
   rl::Terminal terminal = mdp.Classify(s);
   typename M::State next;
@@ -46,8 +53,29 @@ requires CycleMdp<M> MoveEpisode RunMoveEpisodeWith(const M& mdp,
     e.cycles = t + 1;
     terminal = mdp.Classify(s);
   }
+  if (e.cycles > 0) engine->End();
   e.success = terminal == rl::Terminal::kSuccess;
+  e.secondary = e.success && secondary && secondary(s);
   return e;
+}
+
+/// `policy` from the starts in order with `engine` (one episode at a time: an engine such as the
+/// server is one world). `after_episode(i)` (optional) is called after episode i and returns
+/// false to stop there: the result then holds the episodes run so far.
+template <MoveMdp M>
+requires CycleMdp<M> MoveEvalResult
+EvaluateMovePolicyWith(const M& mdp, const MovePolicy<typename M::State>& policy,
+                       const std::vector<typename M::State>& starts, MoveEngine* engine,
+                       const std::function<bool(const typename M::State&)>& secondary = {},
+                       const std::function<bool(size_t)>& after_episode = {}) {
+  MoveEvalResult r;
+  const std::unique_ptr<MovePolicy<typename M::State>> local = policy.Clone();
+  for (size_t i = 0; i < starts.size(); ++i) {
+    r.episodes.push_back(RunMoveEpisodeWith(mdp, local.get(), starts[i], engine, secondary));
+    if (after_episode && !after_episode(i)) break;
+  }
+  r.Summarize();
+  return r;
 }
 
 }  // namespace stormer::skills

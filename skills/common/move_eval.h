@@ -31,6 +31,16 @@ struct MoveEvalResult {
   std::vector<MoveEpisode> episodes;  // in start order
   rl::SuccessSummary summary;         // n, successes, rate, Wilson 95 %, mean success cycles
   int64_t secondary = 0;              // episodes with `secondary` set
+  /// Sets summary and secondary from the episodes.
+  void Summarize() {
+    rl::SuccessStats stats;
+    secondary = 0;
+    for (const MoveEpisode& e : episodes) {
+      stats.Add(e.success, e.cycles);
+      secondary += e.secondary ? 1 : 0;
+    }
+    summary = stats.Summary();
+  }
   /// The success flag of every episode (McNemar input).
   std::vector<bool> SuccessFlags() const {
     std::vector<bool> flags;
@@ -81,12 +91,7 @@ MoveEvalResult EvaluateMovePolicy(
                                      noise_seed_base + static_cast<uint64_t>(i), secondary);
     }
   }
-  rl::SuccessStats stats;
-  for (const MoveEpisode& e : r.episodes) {
-    stats.Add(e.success, e.cycles);
-    r.secondary += e.secondary ? 1 : 0;
-  }
-  r.summary = stats.Summary();
+  r.Summarize();
   return r;
 }
 

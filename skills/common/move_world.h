@@ -70,7 +70,10 @@ struct MoveCycle {
 /// The cycle of a one-player move: `player` issues `command`, the ball rolls, nobody else.
 inline MoveCycle OnePlayerCycle(const sim::Player& player, const sim::Ball& ball, int t,
                                 const sim::Command& command) {
-  MoveCycle cycle{.player = &player, .ball = ball, .t = t};
+  MoveCycle cycle;
+  cycle.player = &player;
+  cycle.ball = ball;
+  cycle.t = t;
   cycle.commands[0] = command;
   return cycle;
 }

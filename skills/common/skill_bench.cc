@@ -11,9 +11,18 @@ report::Row ResultRow(const SkillBenchRow& r) {
   report::Row row;
   row.Text("task", r.task, {"task", 16, -1, true, 0})
       .Text("policy", r.policy, {"policy", 9, -1, true, 2})
-      .Text("preset", r.preset, {"preset", 8, -1, true, 1})
-      .Int("n", r.summary.n, {"n", 6, -1, false, 3})
-      .Int("successes", r.summary.successes, {"successes", 9, -1, false, 4})
+      .Text("preset", r.preset, {"preset", 8, -1, true, 1});
+  if (!r.engine.empty()) row.Text("engine", r.engine, {"engine", 10, -1, true, 2});
+  row.Int("n", r.summary.n, {"n", 6, -1, false, 3});
+  if (!r.engine.empty()) {
+    const Column agree{"agree", 6, -1, false, 3};
+    if (r.agree) {
+      row.Int("agree", *r.agree, agree);
+    } else {
+      row.Shown("-", agree);
+    }
+  }
+  row.Int("successes", r.summary.successes, {"successes", 9, -1, false, 4})
       .Real("rate", r.summary.rate, "%.3f", {"rate", 7, -1, false, 5})
       .Interval("ci95", r.summary.ci95.lo, r.summary.ci95.hi, "%.3f",
                 {"Wilson 95% CI", 17, -1, false, 6})
@@ -21,6 +30,10 @@ report::Row ResultRow(const SkillBenchRow& r) {
   for (const auto& [key, value] : r.extras) row.Real(key, value, "%.3f", {key, 14, -1, false, 9});
   row.OptionalReal("p_mcnemar", r.p_mcnemar, "%.3g", {"p McNemar", 10, -1, false, 8},
                    /*omit_if_absent=*/true);
+  if (!r.engine.empty()) {
+    row.OptionalReal("episodes_per_s", r.episodes_per_s, "%.0f", {"episodes/s", 10, -1, false, 10},
+                     /*omit_if_absent=*/true);
+  }
   return row;
 }
 

@@ -4,10 +4,15 @@
 // successful episodes, McNemar's exact paired p-value on learned rows; plus the training-speed
 // benchmark: seconds from a fresh net to a target rate on the progress set.
 //
+// With an EngineBench (e.g. the real rcssserver, rcss/transfer/skill_transfer.h) every row is also
+// played on that engine, one episode at a time from the same starts, and its row printed beside
+// the libsim one (column engine).
+//
 // Start states are held-out set `test_set` (default 1, the benchmark set; set 0 is the trainers'
 // progress set, any other id a fresh set never used before), all disjoint from training.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -21,6 +26,7 @@
 #include "librl/learning_curve.h"
 #include "librl/net_file.h"
 #include "libsim/params.h"
+#include "skills/common/move_engine.h"
 #include "skills/common/move_eval.h"
 #include "skills/common/move_mdp.h"
 #include "skills/common/move_policy.h"
@@ -34,6 +40,10 @@ struct SkillBenchRow {
   std::string preset;               // preset as given
   rl::SuccessSummary summary;       // n, successes, rate, Wilson 95 %, mean cycles of successes
   std::optional<double> p_mcnemar;  // learned rows: exact McNemar p against the baseline
+  std::string engine;               // "" (libsim only), else "libsim" or the EngineBench's name
+  std::optional<int64_t> agree;     // engine rows with EngineBench::agree: episodes ending as
+                                    // in libsim (same outcome and cycle count)
+  std::optional<double> episodes_per_s;  // rows with an engine: episodes over the row's wall time
   std::vector<std::pair<std::string, double>> extras;  // e.g. {"rate_observed", 0.93}
 };
 
@@ -44,41 +54,113 @@ struct SkillBenchReport {
 };
 
 /// One row as a result row (libreport: exact JSON, the table the only rounding). JSON keys in
-/// this order: task, policy, preset, n, successes, rate, ci95, mean_cycles, the extras,
-/// p_mcnemar (learned rows with a baseline); table columns task, preset, policy, n, successes,
-/// rate, Wilson 95% CI, mean cycles, p McNemar, the extras.
+/// this order: task, policy, preset, engine (when set), n, agree (when set), successes, rate,
+/// ci95, mean_cycles, the extras, p_mcnemar (learned rows with a baseline), episodes_per_s
+/// (when set); table columns task, preset, policy, engine, n, agree, successes, rate, Wilson 95%
+/// CI, mean cycles, p McNemar, the extras, episodes/s (engine, agree and episodes/s only on rows
+/// with an engine).
 report::Row ResultRow(const SkillBenchRow& row);
+
+/// A second engine for a skill benchmark (see the file comment).
+struct EngineBench {
+  MoveEngine* engine = nullptr;
+  std::string name = "rcssserver";  // the rows' engine
+  // The physics is noise-free: count the episodes that end on the engine as in libsim.
+  bool agree = false;
+  // After each engine episode: the row ("kick-2.5 learned"), episodes done, episodes of the row.
+  std::function<void(const std::string& row, int done, int total)> progress;
+  // When set, the engine rows stop after the current episode (partial rows, n says how many).
+  const std::atomic<bool>* stop = nullptr;
+  bool Stopped() const { return stop != nullptr && stop->load(); }
+};
 
 /// Paired evaluation of a move: `learned` and `baseline` (either may be null) on the same starts.
 /// `secondary_column` (with `secondary`) adds the rate of successes passing the secondary test.
+/// With `engine`, each policy's libsim row is followed by its row on the engine (same starts;
+/// McNemar between the engine's learned and baseline episodes; none once stopped).
 template <MoveMdp M>
 std::vector<SkillBenchRow> BenchmarkMove(
     const M& mdp, const std::string& task, const std::string& preset,
     const MovePolicy<typename M::State>* learned, const MovePolicy<typename M::State>* baseline,
     const std::vector<typename M::State>& starts,
     const std::function<bool(const typename M::State&)>& secondary = {},
-    const std::string& secondary_column = "") {
-  std::vector<SkillBenchRow> rows;
-  std::optional<MoveEvalResult> l, b;
-  if (learned) l = EvaluateMovePolicy<M>(mdp, *learned, starts, secondary);
-  if (baseline) b = EvaluateMovePolicy<M>(mdp, *baseline, starts, secondary);
-  const auto row = [&](const MoveEvalResult& r, const std::string& policy) {
+    const std::string& secondary_column = "", const EngineBench* engine = nullptr) {
+  using Clock = std::chrono::steady_clock;
+  std::optional<MoveEvalResult> l, b, el, eb;
+  double seconds[4] = {0.0, 0.0, 0.0, 0.0};  // l, el, b, eb
+  const auto timed = [&](int k, const auto& run) {
+    const Clock::time_point t0 = Clock::now();
+    auto r = run();
+    seconds[k] = std::chrono::duration<double>(Clock::now() - t0).count();
+    return r;
+  };
+  if (learned)
+    l = timed(0, [&] { return EvaluateMovePolicy<M>(mdp, *learned, starts, secondary); });
+  if (baseline)
+    b = timed(2, [&] { return EvaluateMovePolicy<M>(mdp, *baseline, starts, secondary); });
+  const auto on_engine = [&](const MovePolicy<typename M::State>& policy,
+                             const std::string& name) -> std::optional<MoveEvalResult> {
+    if (engine == nullptr || engine->Stopped()) return std::nullopt;
+    if constexpr (CycleMdp<M>) {
+      const std::string label = task + " " + name;
+      const int total = static_cast<int>(starts.size());
+      return EvaluateMovePolicyWith<M>(mdp, policy, starts, engine->engine, secondary,
+                                       [&](size_t i) {
+                                         if (engine->progress) {
+                                           engine->progress(label, static_cast<int>(i) + 1, total);
+                                         }
+                                         return !engine->Stopped();
+                                       });
+    } else {
+      throw std::logic_error(task + ": the move does not say what one cycle steps (no Cycle)");
+    }
+  };
+  if (learned) el = timed(1, [&] { return on_engine(*learned, "learned"); });
+  if (baseline) eb = timed(3, [&] { return on_engine(*baseline, "baseline"); });
+  const auto row = [&](const MoveEvalResult& r, const std::string& policy,
+                       const std::string& engine_name, double wall) {
     SkillBenchRow out;
     out.task = task;
     out.policy = policy;
     out.preset = preset;
+    out.engine = engine_name;
     out.summary = r.summary;
+    if (engine != nullptr && wall > 0.0) out.episodes_per_s = r.summary.n / wall;
     if (!secondary_column.empty()) {
       out.extras.emplace_back(
           secondary_column, r.summary.n > 0 ? static_cast<double>(r.secondary) / r.summary.n : 0.0);
     }
     return out;
   };
-  if (l) {
-    rows.push_back(row(*l, "learned"));
-    if (b) rows.back().p_mcnemar = rl::McNemar(l->SuccessFlags(), b->SuccessFlags()).p_value;
-  }
-  if (b) rows.push_back(row(*b, "baseline"));
+  const auto agree = [](const MoveEvalResult& sim, const MoveEvalResult& other) {
+    int64_t n = 0;
+    for (size_t i = 0; i < other.episodes.size(); ++i) {
+      n += sim.episodes[i].success == other.episodes[i].success &&
+           sim.episodes[i].cycles == other.episodes[i].cycles;
+    }
+    return n;
+  };
+  const auto paired = [](const MoveEvalResult& x, const MoveEvalResult& y) {
+    return x.episodes.size() == y.episodes.size()
+               ? std::optional<double>(rl::McNemar(x.SuccessFlags(), y.SuccessFlags()).p_value)
+               : std::nullopt;
+  };
+  const std::string sim_name = engine ? "libsim" : "";
+  const auto add = [&](const std::optional<MoveEvalResult>& r,
+                       const std::optional<MoveEvalResult>& other, const std::string& policy,
+                       const std::optional<MoveEvalResult>& against, bool learned_row,
+                       std::vector<SkillBenchRow>* rows) {
+    const int k = learned_row ? 0 : 2;
+    rows->push_back(row(*r, policy, sim_name, seconds[k]));
+    if (learned_row && b) rows->back().p_mcnemar = paired(*r, *b);
+    if (!other) return;
+    rows->push_back(row(*other, policy, engine->name, seconds[k + 1]));
+    if (engine->agree) rows->back().agree = agree(*r, *other);
+    if (learned_row && against) rows->back().p_mcnemar = paired(*other, *against);
+  };
+  std::vector<SkillBenchRow> rows;
+  if (l) add(l, el, "learned", eb, true, &rows);
+  if (b) add(b, eb, "baseline", std::nullopt, false, &rows);
   return rows;
 }
 
@@ -136,6 +218,10 @@ struct SkillBenchSettings {
   std::string nets_dir;                                 // "" = DataDir()/nets
   bool allow_missing = false;  // a missing net skips its learned row (with a note), no error
   bool baseline = true;        // also evaluate the hand-coded baseline
+  // The physics every row runs under instead of the preset's (e.g. the server's, noise off);
+  // nets are still checked against the preset they were trained under.
+  std::optional<sim::Params> physics;
+  const EngineBench* engine = nullptr;  // also play every row on this engine (see above)
 };
 
 /// One (variant, preset) of a skill benchmark, as handed to the move's benchmark hook.
@@ -148,6 +234,7 @@ struct SkillBenchJob {
   int episodes = 1000;
   uint64_t test_set = 1;
   bool baseline = true;
+  const EngineBench* engine = nullptr;  // SkillBenchSettings::engine
 };
 
 /// Settings of the training-speed benchmark.

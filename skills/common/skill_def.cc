@@ -106,9 +106,10 @@ std::vector<SkillBenchJob> BenchJobs(const SkillDef& def, const SkillBenchSettin
   std::vector<SkillBenchJob> jobs;
   for (const std::string& preset : settings.presets) {
     const sim::Params params = sim::LoadPreset(preset);
+    const sim::Params& physics = settings.physics ? *settings.physics : params;
     for (const std::string& variant : variants) {
       const std::string task = def.task(variant);
-      const std::string why = def.infeasible ? def.infeasible(params, variant) : "";
+      const std::string why = def.infeasible ? def.infeasible(physics, variant) : "";
       if (!why.empty()) {
         report.notes.push_back(task + " / " + preset + ": skipped, not reachable (" + why + ")");
         continue;
@@ -116,7 +117,8 @@ std::vector<SkillBenchJob> BenchJobs(const SkillDef& def, const SkillBenchSettin
       SkillBenchJob job;
       job.variant = variant;
       job.preset = preset;
-      job.params = params;
+      job.params = physics;
+      job.engine = settings.engine;
       job.episodes = settings.episodes;
       job.test_set = settings.test_set;
       job.baseline = settings.baseline;

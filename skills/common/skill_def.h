@@ -123,7 +123,7 @@ SkillDef MakeMoveSkillDef(const MoveSkillSpec<M>& spec) {
     std::unique_ptr<MovePolicy<typename M::State>> baseline;
     if (job.baseline) baseline = spec.make_baseline(&mdp);
     return BenchmarkMove<M>(mdp, task(job.variant), job.preset, learned.get(), baseline.get(),
-                            rl::HeldOutStarts(mdp, job.test_set, job.episodes));
+                            rl::HeldOutStarts(mdp, job.test_set, job.episodes), {}, "", job.engine);
   };
   d.decide = [spec, task](const SkillBenchJob& job, double seconds) {
     const M mdp = spec.make_mdp(job.params, job.variant);

@@ -94,7 +94,10 @@ void GoToPositionMdp::Apply(const State& s, const sim::Command& c, bool noise, u
 MoveCycle GoToPositionMdp::Cycle(const State& s, const sim::Command& c) const {
   // The ball is parked far away at rest (it does not move and touches no one); the opponent,
   // if any, stands (no command).
-  MoveCycle cycle{.player = &s.player, .second = s.has_opponent ? &s.opponent : nullptr, .t = s.t};
+  MoveCycle cycle;
+  cycle.player = &s.player;
+  cycle.second = s.has_opponent ? &s.opponent : nullptr;
+  cycle.t = s.t;
   cycle.ball.pos = {0.0, -60.0};
   cycle.commands[0] = c;
   return cycle;

@@ -98,9 +98,13 @@ void HoldBallMdp::Apply(const State& s, const sim::Command& command, bool noise,
 }
 
 MoveCycle HoldBallMdp::Cycle(const State& s, const sim::Command& command) const {
-  MoveCycle cycle{.player = &s.player, .second = &s.opponent, .ball = s.ball, .t = s.t};
-  cycle.commands = {command, ChaserCommand(params_, s.opponent, s.ball, settings_.chaser)};
-  cycle.num_commands = 2;
+  MoveCycle cycle{
+      .player = &s.player,
+      .second = &s.opponent,
+      .ball = s.ball,
+      .t = s.t,
+      .commands = {command, ChaserCommand(params_, s.opponent, s.ball, settings_.chaser)},
+      .num_commands = 2};
   return cycle;
 }
 

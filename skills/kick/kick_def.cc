@@ -65,7 +65,7 @@ std::vector<SkillBenchRow> Benchmark(const SkillBenchJob& job) {
   return BenchmarkMove<KickMdp>(
       mdp, KickTaskName(c), job.preset, learned ? &*learned : nullptr,
       job.baseline ? &baseline : nullptr, rl::HeldOutStarts(mdp, job.test_set, job.episodes),
-      [](const KickState& k) { return k.success_observed; }, "rate_observed");
+      [](const KickState& k) { return k.success_observed; }, "rate_observed", job.engine);
 }
 
 DecideRow Decide(const SkillBenchJob& job, double seconds) {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "libsim/step.h"
+#include "rcss/server.h"
 
 namespace stormer::rcss {
 namespace {
@@ -138,6 +139,29 @@ TEST(RcssProtocol, TheServersParametersAreLibsimsDefaultsButForItsCommandLine) {
   EXPECT_EQ(params.ball_rand, 0.0);
   EXPECT_EQ(params.kick_rand, 0.0);
   EXPECT_TRUE(params.synch_mode);
+}
+
+TEST(RcssProtocol, TheServersArgumentsSetTheParametersLibsimKnowsAndDifferencesAreNamed) {
+  ServerOptions options;
+  options.noise = false;
+  const std::vector<std::string> args = ServerArguments(options, 6000, 6001, 6002);
+  const sim::Params v19 = sim::LoadPreset("v19");
+  const sim::Params p = WithServerArguments(v19, args);
+  EXPECT_EQ(p.kick_rand, 0.0);
+  EXPECT_EQ(p.player_rand, 0.0);
+  EXPECT_TRUE(p.synch_mode);
+  EXPECT_EQ(p.ball_decay, v19.ball_decay);
+  const std::vector<std::string> d = sim::ParamDifferences(v19, p);
+  EXPECT_FALSE(d.empty());
+  bool kick_rand = false;
+  for (const std::string& line : d)
+    kick_rand |= line.rfind("kick_rand 0.10000000000000001 / 0", 0) == 0;
+  EXPECT_TRUE(kick_rand) << d.size();
+  EXPECT_TRUE(sim::ParamDifferences(p, p).empty());
+  EXPECT_THROW(WithServerArguments(v19, {"server::ball_decay=2.5"}), ServerError);
+  // names libsim does not know (and arguments that are not parameters) are left to the server
+  EXPECT_TRUE(
+      sim::ParamDifferences(WithServerArguments(v19, {"server::no_such=1", "-x"}), v19).empty());
 }
 
 TEST(RcssProtocol, PlayerTypesAreReadTypeZeroExactly) {

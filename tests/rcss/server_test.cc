@@ -8,7 +8,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "libsim/step.h"
@@ -128,6 +130,48 @@ TEST(RcssServer, AServerThatDiesOrHangsIsAnErrorNeverAHang) {
     }
     ::kill(server.pid(), SIGCONT);
   }
+}
+
+TEST(RcssServer, ARelativeBinaryPathStartsTheServerAndItReportsThePresetsPhysics) {
+  SKIP_WITHOUT_SERVER(binary);
+  ServerOptions options;
+  // The server runs in its own folder: a path relative to ours must still name it.
+  options.binary = std::filesystem::relative(binary).string();
+  options.noise = false;
+  ServerProcess server = ServerProcess::Start(options);
+  Session session(&server);
+  session.AddPlayer(sim::Side::kLeft, false);
+  // What the server says it runs is v19 as its arguments change it, parameter for parameter.
+  const sim::Params expected = WithServerArguments(sim::LoadPreset("v19"), server.arguments());
+  EXPECT_EQ(expected.kick_rand, 0.0);
+  EXPECT_EQ(sim::ParamDifferences(expected, session.params()), std::vector<std::string>());
+  EXPECT_FALSE(sim::ParamDifferences(sim::LoadPreset("v19"), session.params()).empty());
+}
+
+TEST(RcssServer, AnIdleSessionLetsTheServerRunOnAndResumesInStep) {
+  SKIP_WITHOUT_SERVER(binary);
+  ServerOptions options;
+  options.binary = binary;
+  ServerProcess server = ServerProcess::Start(options);
+  Session session(&server);
+  session.AddPlayer(sim::Side::kLeft, false);
+  session.AddPlayer(sim::Side::kRight, false);
+  session.Start();
+  const int t0 = session.AwaitCycle().time;
+  for (int round = 0; round < 2; ++round) {
+    // longer than the server waits for an answer (1.25 s): without Idle it would step on alone
+    session.Idle();
+    std::this_thread::sleep_for(std::chrono::milliseconds(3000));
+    const Cycle c = session.AwaitCycle();
+    EXPECT_GT(c.time, t0 + 20 * (round + 1)) << "the server's clock ran on";
+    session.Trainer(TrainerMoveBall({1.0, 2.0}, {0.0, 0.0}));
+    session.Done();
+    const Cycle next = session.AwaitCycle();
+    EXPECT_EQ(next.time, c.time + 1);
+    ASSERT_EQ(next.fullstate.size(), 2u);
+    EXPECT_NEAR(next.fullstate[0].ball_pos.x, 1.0, 1e-4);
+  }
+  EXPECT_TRUE(server.Alive());
 }
 
 }  // namespace
