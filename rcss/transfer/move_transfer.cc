@@ -30,6 +30,15 @@ void ServerCycleWorld(const sim::Params& params, const skills::MoveCycle& cycle,
 
 void ServerMoveEngine::Begin(const skills::MoveCycle& first) {
   session_->AwaitCycle();  // the think phase the start is placed in
+  // rcssserver resolves collisions at every trainer move (Stadium::movePlayer calls
+  // collisions()): a player placed onto one still standing where the last episode left it is
+  // pushed off (and so is the ball). So both players first leave for spots of their own, away
+  // from everything; then the ball and the players take their start places.
+  for (int unum = 1; unum <= 2; ++unum) {
+    const sim::Side side = unum == 1 ? sim::Side::kLeft : sim::Side::kRight;
+    session_->Trainer(
+        TrainerMovePlayer(session_->team(side), 1, kStagingSpots[unum - 1], 0.0, {0.0, 0.0}));
+  }
   session_->Trainer(TrainerMoveBall(first.ball.pos, first.ball.vel));
   const sim::Player& p = *first.player;
   session_->Trainer(

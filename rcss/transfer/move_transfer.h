@@ -4,9 +4,10 @@
 //
 // In a lockstep session (rcss/session.h) whose players are l1 (the move's player) and r1 (a
 // second player: the move's opponent, else parked at kParkedPlayer):
-//   Begin: in the current think phase the trainer places the ball and the players of the move's
-//     first cycle (MoveCycle: positions, velocities, bodies) and sends (recover) (start-of-half
-//     stamina, as StartPlayer's);
+//   Begin: in the current think phase the trainer moves both players aside (the server resolves
+//     collisions at each move), then places the ball and the players of the move's first cycle
+//     (MoveCycle: positions, velocities, bodies) and sends (recover) (start-of-half stamina, as
+//     StartPlayer's);
 //   Step: the players send the cycle's commands (the policy's for l1, the move's rule's for its
 //     opponent), (done); the server steps; the world after is read from l1's fullstate (6
 //     significant digits), and the step's events as a client sees them: a kick took effect iff
@@ -28,6 +29,8 @@ namespace stormer::rcss {
 
 /// Where the second player waits when the move has none.
 inline constexpr sim::Vec2 kParkedPlayer = {-40.0, -30.0};
+/// Where l1 and r1 stand for a moment while an episode's start is placed (see Begin).
+inline constexpr sim::Vec2 kStagingSpots[2] = {{-50.0, 33.0}, {50.0, 33.0}};
 
 /// The world of a move's cycle as the server shows it after the step (see the file comment).
 void ServerCycleWorld(const sim::Params& params, const skills::MoveCycle& cycle,
