@@ -13,9 +13,10 @@
 //   (skills/common/skill_bench.h); `--variants 2.5,3.0 --presets v19` subsets.
 // - `--train NAME|all` times learning: per variant, seconds from a fresh net to the move's target
 //   rate (or --target) on the held-out progress set, under --preset.
-// - `--skill NAME|all --server PATH|auto` plays the same rows on the real rcssserver too (it
-//   starts its own on free loopback ports; auto: $RCSS_SERVER or build/rcssserver, built by
-//   scripts/rcssserver.sh): each row in libsim and on the server side by side (column engine),
+// - `--skill NAME|all` or `--tactics` with `--server PATH|auto` plays the same rows on the real
+//   rcssserver too (it starts its own on free loopback ports, one per attack task; auto:
+//   $RCSS_SERVER or build/rcssserver, built by scripts/rcssserver.sh; the attack with one client
+//   per player): each row in libsim and on the server side by side (column engine),
 //   with episodes per second; `--noise off` runs the server without noise and counts the
 //   episodes that end as libsim's noise-free run (column agree). Ctrl-C stops after the current
 //   episode and prints the rows so far (exit 130).
@@ -32,7 +33,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -44,6 +47,7 @@
 #include "libsim/params.h"
 #include "libsim/soak.h"
 #include "rcss/server.h"
+#include "rcss/transfer/attack_transfer.h"
 #include "rcss/transfer/skill_transfer.h"
 #include "skills/skill_table.h"
 #include "tactics/attack_bench.h"
@@ -139,26 +143,63 @@ Section SkillSection(const stormer::skills::SkillDef& def,
   return s;
 }
 
+// Progress of server rows on stderr: a line every 5 s and at each row's end.
+std::function<void(const std::string&, int, int)> ServerProgress() {
+  using Clock = std::chrono::steady_clock;
+  auto last = std::make_shared<Clock::time_point>(Clock::now());
+  return [last](const std::string& row, int done, int total) {
+    const Clock::time_point now = Clock::now();
+    if (done == total || now - *last > std::chrono::seconds(5)) {
+      std::fprintf(stderr, "benchmark: %s on rcssserver: %d / %d episodes\n", row.c_str(), done,
+                   total);
+      *last = now;
+    }
+  };
+}
+
+// The attack rows in libsim and on the real server (rcss/transfer/attack_transfer.h).
+Section ServerTacticsSection(const stormer::tactics::AttackBenchSettings& attack,
+                             const std::string& server, bool noise, bool* stopped) {
+  stormer::rcss::ServerAttackBenchSettings on;
+  on.binary = stormer::rcss::FindServer(server == "auto" ? "" : server);
+  on.noise = noise;
+  on.stop = &stormer::apps::StopFlag();
+  on.progress = ServerProgress();
+  stormer::apps::InstallStopOnSigint(
+      "benchmark: stopping after this episode (Ctrl-C again quits at once)\n");
+  Section s;
+  const stormer::rcss::ServerAttackBenchReport report =
+      stormer::rcss::RunAttackBenchmarkOnServer(attack, on, &s.notes);
+  *stopped = report.stopped;
+  for (const stormer::tactics::AttackBenchRow& r : report.rows) {
+    s.rows.push_back(stormer::tactics::ResultRow(r));
+  }
+  char buf[768];
+  std::snprintf(buf, sizeof buf,
+                "benchmark --tactics --server: preset %s, %d held-out episodes per row (set %llu), "
+                "the server's physics (noise %s, its referee on) in libsim and on rcssserver %s "
+                "(one client per player); agree: episodes ending on the server as in libsim "
+                "(same outcome, same cycles); p values against greedy and the baselines on the "
+                "same engine; episodes/s: wall time of the row (libsim on %d threads)%s\n",
+                attack.preset.c_str(), attack.episodes,
+                static_cast<unsigned long long>(attack.test_set), noise ? "on" : "off",
+                on.binary.c_str(), omp_get_max_threads(),
+                report.stopped ? "; interrupted: the last rows hold the episodes played" : "");
+  s.heading = buf;
+  return s;
+}
+
 // The skill rows in libsim and on the real server (rcss/transfer/skill_transfer.h), one section
 // per skill; progress on stderr.
 std::vector<Section> ServerSkillSections(const std::vector<const stormer::skills::SkillDef*>& defs,
                                          const stormer::skills::SkillBenchSettings& bench,
                                          const std::string& server, bool noise, bool* stopped) {
   namespace skills = stormer::skills;
-  using Clock = std::chrono::steady_clock;
   stormer::rcss::ServerSkillBenchSettings on;
   on.binary = stormer::rcss::FindServer(server == "auto" ? "" : server);
   on.noise = noise;
   on.stop = &stormer::apps::StopFlag();
-  Clock::time_point last = Clock::now();
-  on.progress = [&last](const std::string& row, int done, int total) {
-    const Clock::time_point now = Clock::now();
-    if (done == total || now - last > std::chrono::seconds(5)) {
-      std::fprintf(stderr, "benchmark: %s on rcssserver: %d / %d episodes\n", row.c_str(), done,
-                   total);
-      last = now;
-    }
-  };
+  on.progress = ServerProgress();
   stormer::apps::InstallStopOnSigint(
       "benchmark: stopping after this episode (Ctrl-C again quits at once)\n");
   const stormer::rcss::ServerSkillBenchReport report =
@@ -410,9 +451,8 @@ int main(int argc, char** argv) {
         (bench_skills.size() > 1 || train_skills.size() > 1)) {
       throw std::invalid_argument("--variants: name one skill, not all");
     }
-    if (!server.empty() && bench_skills.empty()) {
-      throw std::invalid_argument(
-          "--server: only with --skill so far (the attack on the server is not built yet)");
+    if (!server.empty() && (sim || soak || !train_skills.empty() || !decide_skills.empty())) {
+      throw std::invalid_argument("--server: with --skill or --tactics only");
     }
     if (server.empty() && noise != "on") throw std::invalid_argument("--noise: only with --server");
     if (!server.empty() && app.count("--presets") == 0) bench.presets = {"v19"};
@@ -454,7 +494,13 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
       if (section.exit_code != 0) exit_code = section.exit_code;
     };
-    if (tactics_rows) emit(TacticsSection(attack));
+    if (tactics_rows && !server.empty()) {
+      bool stopped = false;
+      emit(ServerTacticsSection(attack, server, noise == "on", &stopped));
+      if (stopped) exit_code = 130;
+    } else if (tactics_rows) {
+      emit(TacticsSection(attack));
+    }
     if (sim) emit(SimSection(preset, settings, bench, decide_seconds));
     if (!server.empty()) {
       bool stopped = false;

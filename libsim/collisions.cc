@@ -15,7 +15,7 @@ struct Targets {
 
 // Symmetric separation of objects a and b (centres pa, pb; radii ra, rb): both move away from
 // the midpoint to (ra + rb)/2 + 1e-10 from it.
-void Separate(Rng* rng, Vec2 pa, double ra, Vec2 pb, double rb, Vec2* ta, Vec2* tb) {
+void Separate(Rng* rng, Vec2 pa, double ra, Vec2 pb, double rb, Vec2* ta, Vec2* tb, int* draws) {
   const Vec2 m = (pa + pb) * 0.5;
   const double half = (ra + rb) * 0.5 + 1e-10;
   Vec2 da = pa - m;
@@ -25,6 +25,7 @@ void Separate(Rng* rng, Vec2 pa, double ra, Vec2 pb, double rb, Vec2* ta, Vec2* 
   if (la < 1e-10 || lb < 1e-10) {
     double c, s;
     rng->UnitCircle(&c, &s);
+    if (draws != nullptr) ++*draws;
     da = Vec2{c, s} * half;
     db = -da;
   } else {
@@ -58,7 +59,7 @@ bool AnyOverlap(const Params& p, const WorldState& s) {
 
 }  // namespace
 
-bool ResolveCollisions(const Params& p, WorldState* s) {
+bool ResolveCollisions(const Params& p, WorldState* s, int* random_separations) {
   if (!AnyOverlap(p, *s)) return false;
   const int n = s->num_players;
   const int ball = n;  // index of the ball in the target arrays
@@ -84,7 +85,8 @@ bool ResolveCollisions(const Params& p, WorldState* s) {
       s->referee.last_toucher = i;
       Vec2 tb, tp;
       if (play_on) {
-        Separate(&s->rng, pb, p.ball_size, pl.pos, pl.type.player_size, &tb, &tp);
+        Separate(&s->rng, pb, p.ball_size, pl.pos, pl.type.player_size, &tb, &tp,
+                 random_separations);
       } else {
         tb = pb;
         Vec2 d = pl.pos - pb;
@@ -92,6 +94,7 @@ bool ResolveCollisions(const Params& p, WorldState* s) {
         if (l < 1e-10) {
           double c, sn;
           s->rng.UnitCircle(&c, &sn);
+          if (random_separations != nullptr) ++*random_separations;
           d = {c, sn};
         } else {
           d = d / l;
@@ -115,7 +118,8 @@ bool ResolveCollisions(const Params& p, WorldState* s) {
         a.state_bits |= kPlayerCollide;
         b.state_bits |= kPlayerCollide;
         Vec2 ta, tb;
-        Separate(&s->rng, a.pos, a.type.player_size, b.pos, b.type.player_size, &ta, &tb);
+        Separate(&s->rng, a.pos, a.type.player_size, b.pos, b.type.player_size, &ta, &tb,
+                 random_separations);
         t.sum[i] += ta;
         t.count[i]++;
         t.sum[j] += tb;

@@ -10,7 +10,9 @@ namespace stormer::sim {
 
 /// Resolves overlaps in *state (the server's Stadium::collisions). Sets the players' collision
 /// state bits and, for a ball-player contact, the referee's last toucher. Returns true iff the
-/// ball collided.
-bool ResolveCollisions(const Params& params, WorldState* state);
+/// ball collided. `random_separations` (optional) counts the pairs whose centres coincided and
+/// were separated at a random angle (the server draws that angle from its own generator, noise
+/// or not).
+bool ResolveCollisions(const Params& params, WorldState* state, int* random_separations = nullptr);
 
 }  // namespace stormer::sim

@@ -217,7 +217,7 @@ void MoveAll(const Params& p, const StepOptions& opt, WorldState* s, StepEvents*
     MovePlayer(p, opt, wind, wind_rand, &rng, &s->players[i]);
   }
   s->rng = rng;
-  if (ResolveCollisions(p, s)) ev->ball_collided = true;
+  if (ResolveCollisions(p, s, &ev->random_separations)) ev->ball_collided = true;
   if (s->referee.holder >= 0) {
     const Player& g = s->players[s->referee.holder];
     s->ball.pos = g.pos + Vec2::Polar(g.type.player_size + p.ball_size, g.body);

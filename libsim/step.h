@@ -38,6 +38,9 @@ struct StepEvents {
                           // goal (the referee's restart follows; a drop ball when nobody
                           // touched it, which leaves the mode play_on)
   bool mode_changed = false;
+  // Pairs whose centres coincided after motion and were separated at a random angle (§9): the
+  // server draws that angle from its own generator, noise or not, so no other run can follow.
+  int random_separations = 0;
 };
 
 /// Advances *state by one cycle. commands[i] is player i's command.

@@ -194,6 +194,7 @@ ServerProcess ServerProcess::Start(const ServerOptions& options) {
   // The server runs in its folder: a relative path is made absolute first.
   std::error_code ec;
   const std::string binary = std::filesystem::absolute(options.binary, ec).string();
+  s.binary_ = binary;
   std::vector<std::string> args = {binary};
   for (const std::string& a : s.arguments_) args.push_back(a);
   std::vector<char*> argv;
@@ -247,6 +248,7 @@ ServerProcess& ServerProcess::operator=(ServerProcess&& o) noexcept {
     dir_ = std::move(o.dir_);
     log_path_ = std::move(o.log_path_);
     arguments_ = std::move(o.arguments_);
+    binary_ = std::move(o.binary_);
     o.pid_ = -1;
     o.dir_.clear();
   }

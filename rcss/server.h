@@ -104,6 +104,8 @@ class ServerProcess {
   pid_t pid() const { return pid_; }
   /// The arguments it was started with (ServerArguments), without the binary.
   const std::vector<std::string>& arguments() const { return arguments_; }
+  /// The executable it runs (absolute).
+  const std::string& binary() const { return binary_; }
   /// False once the process has exited (reaped).
   bool Alive();
   /// ServerError "rcssserver (pid N) exited with code C: LAST LINE" if it is no longer running.
@@ -121,6 +123,7 @@ class ServerProcess {
   std::string dir_;       // the configuration folder (removed at Stop)
   std::string log_path_;  // the server's stdout and stderr
   std::vector<std::string> arguments_;
+  std::string binary_;
 };
 
 }  // namespace stormer::rcss

@@ -237,19 +237,54 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
     e.set = s.test_set;
     e.episodes = s.episodes;
     e.threads = s.threads;
+    const AttackEngineBench* engine = s.engine;
     for (const std::string& style_name : s.defenders) {
       AttackEnv style_env = env;
       style_env.defenders = ParseDefenderStyle(style_name);
+      if (s.physics) style_env.params = *s.physics;
       const bool main_rows = style_env.defenders == DefenderStyle::kChase;
-      std::vector<bool> greedy_goals;
-      // The baselines' goals in this block (greedy, script, rules, ppq), in row order.
-      std::vector<std::pair<std::string, std::vector<bool>>> baseline_goals;
-      auto add_row = [&](const Candidate& c, const AttackEvalResult& r, const std::string& name) {
+      // Per engine of this block: greedy's goals and the baselines' (greedy, script, rules, ppq),
+      // in row order.
+      struct Block {
+        std::vector<bool> greedy_goals;
+        std::vector<std::pair<std::string, std::vector<bool>>> baseline_goals;
+      };
+      Block sim_block, engine_block;
+      // The engine's episodes of a policy (none once stopped or without an engine).
+      auto on_engine = [&](const Candidate& c,
+                           const std::string& name) -> std::optional<AttackEvalResult> {
+        if (engine == nullptr || engine->Stopped()) return std::nullopt;
+        const std::string label = task + " " + name;
+        return EvaluateAttackWith(style_env, FactoryOf(style_env, c), e, engine->engine,
+                                  [&](int i) {
+                                    if (engine->progress)
+                                      engine->progress(label, i + 1, e.episodes);
+                                    return !engine->Stopped();
+                                  });
+      };
+      auto add_row = [&](const Candidate& c, const AttackEvalResult& r, const std::string& name,
+                         Block* block = nullptr, const AttackEvalResult* sim_result = nullptr) {
+        if (block == nullptr) block = &sim_block;
+        std::vector<bool>& greedy_goals = block->greedy_goals;
+        auto& baseline_goals = block->baseline_goals;
         AttackBenchRow row;
         row.task = task;
         row.defenders = style_name;
         row.policy = name;
         row.source = c.source;
+        if (engine != nullptr) row.engine = sim_result ? engine->name : "libsim";
+        if (sim_result != nullptr && engine->agree) {
+          int agree = 0, random = 0;
+          for (size_t i = 0; i < r.episodes.size(); ++i) {
+            const AttackEpisodeRecord& sim_episode = sim_result->episodes[i];
+            const bool same = r.episodes[i].outcome == sim_episode.outcome &&
+                              r.episodes[i].cycles == sim_episode.cycles;
+            agree += same;
+            random += !same && sim_episode.random_separation;
+          }
+          row.agree = agree;
+          row.random = random;
+        }
         row.summary = r.summary;
         row.lost = r.lost;
         row.out = r.out;
@@ -263,6 +298,7 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
         } else if (c.q != nullptr) {
           int best_goals = -1;
           for (const auto& [b, g] : baseline_goals) {
+            if (g.size() != goals.size()) continue;  // an interrupted engine row
             const rl::McNemarResult m = rl::McNemar(goals, g);
             row.p_baselines.emplace_back(b, m.p_value);
             const int n = static_cast<int>(std::count(g.begin(), g.end(), true));
@@ -276,7 +312,7 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
         if (name == "greedy") {
           greedy_goals = goals;
           if (main_rows) row.paper_rate = env.task.paper_greedy_rate;
-        } else {
+        } else if (greedy_goals.size() == goals.size()) {
           const rl::McNemarResult m = rl::McNemar(goals, greedy_goals);
           row.p_mcnemar = m.p_value;
           row.only_policy = static_cast<int>(m.only_a);
@@ -285,13 +321,26 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
         }
         rows.push_back(row);
       };
+      // A policy's libsim row, then its engine row.
+      auto add_rows = [&](const Candidate& c, const AttackEvalResult& r,
+                          const std::optional<AttackEvalResult>& on, const std::string& name) {
+        add_row(c, r, name);
+        if (on) add_row(c, *on, name, &engine_block, &r);
+      };
       for (const Candidate& c : candidates) {
-        add_row(c, EvaluateAttack(style_env, FactoryOf(style_env, c), e), c.policy);
+        const AttackEvalResult r = EvaluateAttack(style_env, FactoryOf(style_env, c), e);
+        add_rows(c, r, on_engine(c, c.policy), c.policy);
         if (main_rows) WriteLogs(style_env, s, task, c, &index, notes);
       }
-      std::vector<std::pair<const Candidate*, AttackEvalResult>> learner_results;
+      struct LearnerResult {
+        const Candidate* c;
+        AttackEvalResult sim;
+        std::optional<AttackEvalResult> on;
+      };
+      std::vector<LearnerResult> learner_results;
       for (const Candidate& c : learners) {
-        learner_results.emplace_back(&c, EvaluateAttack(style_env, FactoryOf(style_env, c), e));
+        AttackEvalResult r = EvaluateAttack(style_env, FactoryOf(style_env, c), e);
+        learner_results.push_back({&c, std::move(r), on_engine(c, c.policy)});
       }
       if (s.planner_rollouts > 0) {
         Candidate planner;
@@ -303,15 +352,15 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
         add_row(planner, EvaluateAttack(style_env, FactoryOf(style_env, planner), e), "planner");
       }
       if (best != nullptr) {
-        for (const auto& [c, r] : learner_results) {
-          if (c != best) continue;
-          add_row(*c, r, "learned");
-          Candidate named = *c;
+        for (const LearnerResult& l : learner_results) {
+          if (l.c != best) continue;
+          add_rows(*l.c, l.sim, l.on, "learned");
+          Candidate named = *l.c;
           named.policy = "learned";
           if (main_rows) WriteLogs(style_env, s, task, named, &index, notes);
         }
       }
-      for (const auto& [c, r] : learner_results) add_row(*c, r, c->policy);
+      for (const LearnerResult& l : learner_results) add_rows(*l.c, l.sim, l.on, l.c->policy);
     }
   }
   if (!index.empty()) {
@@ -341,9 +390,18 @@ report::Row ResultRow(const AttackBenchRow& r) {
   report::Row row;
   row.Text("task", r.task, {"task", 5})
       .Text("defenders", r.defenders, {"defenders", 9})
-      .Text("policy", r.policy, {"policy", 11})
-      .Int("n", r.summary.n, {"n", 6})
-      .Int("successes", r.summary.successes)
+      .Text("policy", r.policy, {"policy", 11});
+  if (!r.engine.empty()) row.Text("engine", r.engine, {"engine", 10});
+  row.Int("n", r.summary.n, {"n", 6});
+  if (!r.engine.empty()) {
+    if (r.agree) {
+      row.Int("agree", *r.agree, {"agree", 6});
+      row.Int("random", r.random.value_or(0), {"random", 6});
+    } else {
+      row.Shown("-", {"agree", 6}).Shown("-", {"random", 6});
+    }
+  }
+  row.Int("successes", r.summary.successes)
       .Real("rate", r.summary.rate, "%g")
       .Shown(Format("%6.1f", pct * r.summary.rate) + "%", {"scored", 7})
       .Interval("ci95", r.summary.ci95.lo, r.summary.ci95.hi, "%g")
@@ -373,6 +431,12 @@ report::Row ResultRow(const AttackBenchRow& r) {
       .Json("p_baselines", BaselinesJson(r))
       .Text("nets", r.source)
       .Real("seconds", r.seconds, "%g");
+  if (!r.engine.empty()) {
+    row.OptionalReal(
+        "episodes_per_s",
+        r.seconds > 0.0 ? std::optional<double>(r.summary.n / r.seconds) : std::nullopt, "%.0f",
+        {"episodes/s", 10}, /*omit_if_absent=*/true);
+  }
   return row;
 }
 

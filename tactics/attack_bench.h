@@ -25,11 +25,13 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "libreport/result_row.h"
 #include "librl/eval.h"
+#include "tactics/attack_engine.h"
 #include "tactics/attack_env.h"
 #include "tactics/attack_eval.h"
 
@@ -57,6 +59,13 @@ struct AttackBenchSettings {
   /// about 14 x rollouts episodes per decision).
   int planner_rollouts = 0;
   std::string planner_base = "rules";
+  /// Also play every row (but the planner's) on this engine (e.g. the real rcssserver): each
+  /// policy's libsim row is followed by its engine row on the same episodes, its p-values
+  /// against the engine rows of the baselines.
+  const AttackEngineBench* engine = nullptr;
+  /// The physics every row runs under instead of the preset's (e.g. the server's, noise off);
+  /// the nets are still checked against the preset.
+  std::optional<sim::Params> physics;
 };
 
 /// One row.
@@ -77,7 +86,12 @@ struct AttackBenchRow {
   std::vector<std::pair<std::string, double>> p_baselines;
   std::string best_baseline;
   double p_best_baseline = 1.0;
-  double seconds = 0.0;  // wall time of the evaluation [timing]
+  double seconds = 0.0;       // wall time of the evaluation [timing]
+  std::string engine;         // "" (libsim only), else "libsim" or the AttackEngineBench's name
+  std::optional<int> agree;   // engine rows with AttackEngineBench::agree: episodes ending as in
+                              // libsim (same outcome and cycle count)
+  std::optional<int> random;  // and of the others, those whose libsim run separated coincident
+                              // objects at a random angle (the server draws its own angle)
 };
 
 /// Runs the benchmark; `notes` receives one line per skipped policy or written log.
@@ -90,7 +104,9 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& settin
 /// "seconds"} (exact values; p_mcnemar null for greedy, the baseline fields null for the baselines,
 /// paper_rate null without a figure); table columns task, policy, n, scored (%), 95% CI (%),
 /// cycles, p McNemar, p vs best (the best baseline), paper, lost, out, time, passes (defenders
-/// after task).
+/// after task). Rows with an engine add "engine" after "policy" (table column engine) and
+/// "agree" and "random" after "n" (table columns agree and random, "-" where absent), and
+/// "episodes_per_s" at the end.
 report::Row ResultRow(const AttackBenchRow& row);
 
 }  // namespace stormer::tactics

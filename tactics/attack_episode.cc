@@ -25,6 +25,7 @@ AttackEpisodeResult RunAttackEpisode(const AttackEnv& env, AttackSkills* skills,
   result.transitions.resize(static_cast<size_t>(na));
   result.decision_worlds.resize(static_cast<size_t>(na));
   if (hooks && hooks->on_cycle) hooks->on_cycle(world);
+  if (options.engine) options.engine->Begin(world);
   RunningMove running[kMaxAttackers];
   struct Pending {
     bool active = false;
@@ -71,8 +72,10 @@ AttackEpisodeResult RunAttackEpisode(const AttackEnv& env, AttackSkills* skills,
     for (int d = na; d < world.num_players; ++d) {
       commands[d] = DefenderCommand(params, settings, world, d, env.defenders);
     }
-    const sim::StepEvents events =
-        sim::Step(params, &world, std::span<const sim::Command>(commands, world.num_players));
+    const std::span<const sim::Command> step_commands(commands, world.num_players);
+    const sim::StepEvents events = options.engine ? options.engine->Step(&world, step_commands)
+                                                  : sim::Step(params, &world, step_commands);
+    result.random_separations += events.random_separations;
     if (hooks && hooks->on_cycle) hooks->on_cycle(world);
     const AttackOutcome outcome = ClassifyCycle(params, settings, world, events);
     if (outcome != AttackOutcome::kRunning) {

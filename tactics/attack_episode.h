@@ -20,6 +20,7 @@
 #include "librl/smdp_q.h"
 #include "libsim/params.h"
 #include "libsim/world_state.h"
+#include "tactics/attack_engine.h"
 #include "tactics/attack_env.h"
 #include "tactics/attack_policy.h"
 #include "tactics/attack_task.h"
@@ -38,10 +39,11 @@ struct EpisodeHooks {
 /// What an episode did.
 struct AttackEpisodeResult {
   AttackOutcome outcome = AttackOutcome::kRunning;
-  int cycles = 0;     // steps until the end
-  double cost = 0.0;  // step_cost * cycles + (0 for a goal, 1 otherwise)
-  int decisions = 0;  // moves started by all attackers
-  int passes = 0;     // pass moves started
+  int cycles = 0;              // steps until the end
+  double cost = 0.0;           // step_cost * cycles + (0 for a goal, 1 otherwise)
+  int decisions = 0;           // moves started by all attackers
+  int passes = 0;              // pass moves started
+  int random_separations = 0;  // steps' StepEvents::random_separations, summed
   std::vector<std::vector<rl::SmdpTransition>> transitions;  // per attacker, with record only
   /// Per attacker, with record only: the world in which each of its transitions started (the
   /// state before that cycle's step, where it decided), one per transition.
@@ -53,6 +55,7 @@ struct EpisodeOptions {
   bool record = false;         // keep each attacker's SMDP transitions
   rl::Rng* explore = nullptr;  // handed to the policies (may be null)
   const EpisodeHooks* hooks = nullptr;
+  AttackEngine* engine = nullptr;  // steps the cycles (null: libsim, sim::Step)
 };
 
 /// Plays `start` to its end with policies[i] deciding for attacker i (one per attacker).

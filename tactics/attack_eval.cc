@@ -14,7 +14,9 @@ namespace {
 constexpr uint64_t kTrainingDrawStream = 0x7AC71C;
 constexpr uint64_t kTrainingNoiseStream = 0x7AC72C;
 
-AttackEpisodeRecord Record(const AttackEpisodeResult& r) { return {r.outcome, r.cycles, r.passes}; }
+AttackEpisodeRecord Record(const AttackEpisodeResult& r) {
+  return {r.outcome, r.cycles, r.passes, r.random_separations > 0};
+}
 
 void Summarise(AttackEvalResult* out) {
   rl::SuccessStats stats;
@@ -92,6 +94,28 @@ AttackEvalResult EvaluateAttack(const AttackEnv& env, const PolicyFactory& facto
     }
   }
   if (error) std::rethrow_exception(error);
+  Summarise(&out);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+AttackEvalResult EvaluateAttackWith(const AttackEnv& env, const PolicyFactory& factory,
+                                    const AttackEvalSettings& eval, AttackEngine* engine,
+                                    const std::function<bool(int)>& after_episode) {
+  const auto t0 = std::chrono::steady_clock::now();
+  AttackEvalResult out;
+  const std::unique_ptr<AttackSkills> skills = env.MakeSkills();
+  const AttackPolicies policies = factory();
+  const std::vector<AttackPolicy*> pointers = PolicyPointers(policies);
+  EpisodeOptions options;
+  options.engine = engine;
+  for (int i = 0; i < eval.episodes; ++i) {
+    const AttackEpisodeResult r = RunAttackEpisode(
+        env, skills.get(), HeldOutAttackStart(env, eval.set, eval.first + i), pointers, options);
+    out.episodes.push_back(Record(r));
+    if (after_episode && !after_episode(i)) break;
+  }
+  engine->Pause();
   Summarise(&out);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

@@ -49,6 +49,7 @@ struct AttackEpisodeRecord {
   AttackOutcome outcome = AttackOutcome::kRunning;
   int cycles = 0;
   int passes = 0;
+  bool random_separation = false;  // the run separated coincident objects at a random angle
   bool goal() const { return outcome == AttackOutcome::kGoal; }
 };
 
@@ -74,5 +75,13 @@ struct AttackEvalSettings {
 /// rethrown after the parallel region.
 AttackEvalResult EvaluateAttack(const AttackEnv& env, const PolicyFactory& factory,
                                 const AttackEvalSettings& eval);
+
+/// The same episodes played one at a time with `engine` stepping them (an engine such as the
+/// server is one world). `after_episode(i)` (optional) is called after episode i and returns
+/// false to stop there: the result then holds the episodes played so far. Calls engine->Pause()
+/// at the end.
+AttackEvalResult EvaluateAttackWith(const AttackEnv& env, const PolicyFactory& factory,
+                                    const AttackEvalSettings& eval, AttackEngine* engine,
+                                    const std::function<bool(int)>& after_episode = {});
 
 }  // namespace stormer::tactics

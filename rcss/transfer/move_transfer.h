@@ -13,7 +13,7 @@
 //     significant digits), and the step's events as a client sees them: a kick took effect iff
 //     l1's fullstate flags it and the ball was kickable; its departure velocity is the observed
 //     ball velocity / ball_decay;
-//   End: the session idles (the server's clock runs on) until the next episode's Begin.
+//   Pause: the session idles (the server's clock runs on) until the next Begin.
 // Everything the policy sees after the start comes from the server.
 #pragma once
 
@@ -44,7 +44,7 @@ class ServerMoveEngine : public skills::MoveEngine {
   void Begin(const skills::MoveCycle& first) override;
   void Step(const skills::MoveCycle& cycle, sim::WorldState* after,
             sim::StepEvents* events) override;
-  void End() override { session_->Idle(); }
+  void Pause() override { session_->Idle(); }
 
  private:
   Session* session_;

@@ -6,6 +6,17 @@
 
 namespace stormer::rcss {
 
+void CheckServerPhysics(const sim::Params& preset, const std::string& preset_name,
+                        const ServerProcess& process, const Session& session) {
+  const std::vector<std::string> differences =
+      sim::ParamDifferences(WithServerArguments(preset, process.arguments()), session.params());
+  if (!differences.empty()) {
+    throw ServerError("the rcssserver at " + process.binary() + " does not run preset " +
+                      preset_name + "'s physics: " + std::to_string(differences.size()) +
+                      " parameters differ (first: " + differences.front() + ", preset / server)");
+  }
+}
+
 ServerSkillBenchReport RunSkillBenchmarkOnServer(const std::vector<const skills::SkillDef*>& defs,
                                                  skills::SkillBenchSettings settings,
                                                  const ServerSkillBenchSettings& server) {
@@ -21,13 +32,7 @@ ServerSkillBenchReport RunSkillBenchmarkOnServer(const std::vector<const skills:
   Session session(&process);
   session.AddPlayer(sim::Side::kLeft, false);
   session.AddPlayer(sim::Side::kRight, false);
-  const std::vector<std::string> differences = sim::ParamDifferences(
-      WithServerArguments(preset_params, process.arguments()), session.params());
-  if (!differences.empty()) {
-    throw ServerError("rcssserver " + server.binary + " does not run preset " + preset +
-                      "'s physics: " + std::to_string(differences.size()) +
-                      " parameters differ (first: " + differences.front() + ", preset / server)");
-  }
+  CheckServerPhysics(preset_params, preset, process, session);
   session.Start();
   session.Idle();  // the libsim rows come first: the server runs on meanwhile
 

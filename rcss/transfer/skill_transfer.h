@@ -13,10 +13,17 @@
 #include <vector>
 
 #include "libsim/params.h"
+#include "rcss/server.h"
+#include "rcss/session.h"
 #include "skills/common/skill_bench.h"
 #include "skills/common/skill_def.h"
 
 namespace stormer::rcss {
+
+/// Throws ServerError unless the server reports `preset`'s physics as its arguments change it
+/// (noise off, no halves, ...), naming the first parameter that differs.
+void CheckServerPhysics(const sim::Params& preset, const std::string& preset_name,
+                        const ServerProcess& process, const Session& session);
 
 /// The server side of a skill benchmark.
 struct ServerSkillBenchSettings {

@@ -26,9 +26,9 @@ class MoveEngine {
   /// Steps one cycle (its objects as the engine holds them, its commands) and returns the world
   /// after it (players in MoveCycle order) and the step's events as far as the engine shows them.
   virtual void Step(const MoveCycle& cycle, sim::WorldState* after, sim::StepEvents* events) = 0;
-  /// The episode is over (after its last Step): whatever runs between episodes (other
-  /// evaluations, minutes of them) may follow; the server lets its clock run on meanwhile.
-  virtual void End() {}
+  /// A pause may follow (other work, minutes of it, before the next Begin): an engine with a
+  /// clock of its own (the server) lets it run on meanwhile. Called after a row of episodes.
+  virtual void Pause() {}
 };
 
 /// One episode of `policy` from `start` with `engine` stepping the cycles: the same loop as
@@ -53,7 +53,6 @@ requires CycleMdp<M> MoveEpisode RunMoveEpisodeWith(
     e.cycles = t + 1;
     terminal = mdp.Classify(s);
   }
-  if (e.cycles > 0) engine->End();
   e.success = terminal == rl::Terminal::kSuccess;
   e.secondary = e.success && secondary && secondary(s);
   return e;
@@ -74,6 +73,7 @@ EvaluateMovePolicyWith(const M& mdp, const MovePolicy<typename M::State>& policy
     r.episodes.push_back(RunMoveEpisodeWith(mdp, local.get(), starts[i], engine, secondary));
     if (after_episode && !after_episode(i)) break;
   }
+  engine->Pause();
   r.Summarize();
   return r;
 }

@@ -78,7 +78,7 @@ TEST(SkillTransfer, AStartIsPlacedExactlyWhereTheLastEpisodeLeftAPlayer) {
   engine.Begin(first);
   engine.Step(first, &after, &events);
   EXPECT_NEAR(after.players[1].pos.x, 0.0, 1e-4);
-  engine.End();
+  engine.Pause();
   // the next start puts l1 where r1 stands, and the ball where l1 stood
   sim::Player p = w.players[0], q = w.players[1];
   p.pos = {0.1, 0.05};

@@ -1,0 +1,109 @@
+#include "rcss/transfer/attack_transfer.h"
+
+#include "rcss/server.h"
+#include "rcss/transfer/skill_transfer.h"
+#include "tactics/attack_env.h"
+
+namespace stormer::rcss {
+
+sim::StepEvents ServerAttackEvents(sim::PlayMode before, const SeenWorld& seen,
+                                   const std::vector<std::string>& heard) {
+  using sim::PlayMode;
+  sim::StepEvents ev;
+  const PlayMode m = seen.mode;
+  const auto said = [&heard](const char* prefix) {
+    for (const std::string& h : heard) {
+      if (h.rfind(prefix, 0) == 0) return true;
+    }
+    return false;
+  };
+  ev.goal_l = m == PlayMode::kAfterGoalL || said("goal_l");
+  ev.goal_r = m == PlayMode::kAfterGoalR || said("goal_r");
+  ev.ball_out = m == PlayMode::kKickInL || m == PlayMode::kKickInR || m == PlayMode::kCornerKickL ||
+                m == PlayMode::kCornerKickR || m == PlayMode::kGoalKickL ||
+                m == PlayMode::kGoalKickR || said("drop_ball");
+  ev.mode_changed = m != PlayMode::kUnknown && m != before;
+  return ev;
+}
+
+void ServerAttackEngine::Begin(const sim::WorldState& start) {
+  server_time_ = session_->AwaitCycle().time;  // the think phase the start is placed in
+  if (start.num_players != session_->num_players()) {
+    throw std::logic_error("server attack: " + std::to_string(start.num_players) +
+                           " players in the start, " + std::to_string(session_->num_players()) +
+                           " clients");
+  }
+  // Every player steps aside first (see ServerMoveEngine::Begin): spots 4 m apart on the far
+  // touch line.
+  for (int i = 0; i < start.num_players; ++i) {
+    const sim::Player& p = start.players[i];
+    session_->Trainer(TrainerMovePlayer(session_->team(p.side), p.unum, {-50.0 + 4.0 * i, 33.0},
+                                        0.0, {0.0, 0.0}));
+  }
+  session_->Trainer(TrainerChangeMode(sim::PlayMode::kPlayOn));
+  session_->Trainer(TrainerMoveBall(start.ball.pos, start.ball.vel));
+  for (int i = 0; i < start.num_players; ++i) {
+    const sim::Player& p = start.players[i];
+    session_->Trainer(
+        TrainerMovePlayer(session_->team(p.side), p.unum, p.pos, sim::Rad2Deg(p.body), p.vel));
+  }
+  session_->Trainer("(recover)");
+}
+
+sim::StepEvents ServerAttackEngine::Step(sim::WorldState* world,
+                                         std::span<const sim::Command> commands) {
+  for (int i = 0; i < world->num_players; ++i) session_->Send(i, commands[i]);
+  session_->Done();
+  const Cycle seen = session_->AwaitCycle();
+  const sim::PlayMode before = world->mode;
+  const int time = world->time;
+  UpdateWorld(seen.fullstate.at(0), world);
+  world->time = time + (seen.time - server_time_);
+  server_time_ = seen.time;
+  world->cycle++;
+  return ServerAttackEvents(before, seen.fullstate.at(0), seen.heard);
+}
+
+ServerAttackBenchReport RunAttackBenchmarkOnServer(tactics::AttackBenchSettings settings,
+                                                   const ServerAttackBenchSettings& server,
+                                                   std::vector<std::string>* notes) {
+  ServerAttackBenchReport report;
+  const std::vector<std::string> tasks = settings.tasks;
+  const sim::Params preset = sim::LoadPreset(settings.preset);
+  for (const std::string& task : tasks) {
+    if (server.stop != nullptr && server.stop->load()) break;
+    const tactics::AttackEnv env = tactics::MakeAttackEnv(task, settings.preset, settings.nets_dir);
+    ServerOptions options;
+    options.binary = server.binary;
+    options.noise = server.noise;
+    options.referee = true;  // goals and outs as libsim's referee has them
+    ServerProcess process = ServerProcess::Start(options);
+    Session session(&process);
+    for (int i = 0; i < env.settings.num_attackers; ++i) session.AddPlayer(sim::Side::kLeft, false);
+    for (int i = 0; i < env.settings.num_defenders; ++i) {
+      session.AddPlayer(sim::Side::kRight, false);
+    }
+    CheckServerPhysics(preset, settings.preset, process, session);
+    session.Start();
+    session.Idle();  // the libsim rows come first: the server runs on meanwhile
+
+    ServerAttackEngine engine(&session);
+    tactics::AttackEngineBench bench;
+    bench.engine = &engine;
+    bench.agree = !server.noise;
+    bench.progress = server.progress;
+    bench.stop = server.stop;
+    tactics::AttackBenchSettings one = settings;
+    one.tasks = {task};
+    one.physics = session.params();
+    one.engine = &bench;
+    for (tactics::AttackBenchRow& row : tactics::RunAttackBenchmark(one, notes)) {
+      report.rows.push_back(std::move(row));
+    }
+    report.stopped = bench.Stopped();
+    process.CheckAlive();
+  }
+  return report;
+}
+
+}  // namespace stormer::rcss
