@@ -14,18 +14,11 @@ void ServerCycleWorld(const sim::Params& params, const skills::MoveCycle& cycle,
   after->mode = sim::PlayMode::kPlayOn;
   UpdateWorld(seen, after);
   after->time = cycle.t + 1;
-  // The kick's effect as a client sees it: the player's fullstate flag says a kick was sent; it
-  // took effect iff the ball was kickable before the step. Its departure velocity is what the
-  // ball shows after one decay.
-  *events = sim::StepEvents();
   bool flagged = false;
   for (const SeenPlayer& p : seen.players) {
     if (p.side == cycle.player->side && p.unum == cycle.player->unum) flagged = p.action == 'k';
   }
-  const bool kickable = sim::KickModelOf(params, *cycle.player, cycle.ball).kickable;
-  events->kicks = flagged && kickable && cycle.commands[0].type == sim::CommandType::kKick ? 1 : 0;
-  events->ball_accelerated = events->kicks > 0;
-  events->ball_vel_after_accel = after->ball.vel / params.ball_decay;
+  *events = skills::ClientViewEvents(params, cycle, *after, flagged);
 }
 
 void ServerMoveEngine::Begin(const skills::MoveCycle& first) {

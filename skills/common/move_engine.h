@@ -8,6 +8,8 @@
 #include <memory>
 #include <vector>
 
+#include "librl/eval.h"
+#include "librl/rng.h"
 #include "libsim/step.h"
 #include "libsim/world_state.h"
 #include "skills/common/move_eval.h"
@@ -26,9 +28,38 @@ class MoveEngine {
   /// Steps one cycle (its objects as the engine holds them, its commands) and returns the world
   /// after it (players in MoveCycle order) and the step's events as far as the engine shows them.
   virtual void Step(const MoveCycle& cycle, sim::WorldState* after, sim::StepEvents* events) = 0;
+  /// Episode `index` of the start set begins next (an engine with noise of its own seeds it
+  /// from there; the server has its own).
+  virtual void Episode(size_t /*index*/) {}
   /// A pause may follow (other work, minutes of it, before the next Begin): an engine with a
   /// clock of its own (the server) lets it run on meanwhile. Called after a row of episodes.
   virtual void Pause() {}
+};
+
+/// libsim as a client on the server sees it: each cycle stepped with noise (episode i's noise
+/// from rl::Rng(noise_seed_base + i), one draw per cycle, as EvaluateMovePolicy draws it), its
+/// events as ClientViewEvents has them (a kick's departure velocity from the ball's observed
+/// velocity). Rows on the server are compared with this, so that both measure the same thing.
+class LibsimClientEngine : public MoveEngine {
+ public:
+  explicit LibsimClientEngine(const sim::Params& params,
+                              uint64_t noise_seed_base = rl::kHeldOutNoiseSeedBase)
+      : params_(params), base_(noise_seed_base), noise_(noise_seed_base) {}
+  void Episode(size_t index) override { noise_ = rl::Rng(base_ + index); }
+  void Begin(const MoveCycle&) override {}
+  void Step(const MoveCycle& cycle, sim::WorldState* after, sim::StepEvents* events) override {
+    sim::WorldState& w =
+        MoveScratchWorld(*cycle.player, cycle.second, cycle.ball, cycle.t, true, noise_.NextU64());
+    StepMoveWorld(params_, &w,
+                  std::span<const sim::Command>(cycle.commands.data(), cycle.num_commands), true);
+    *after = w;
+    *events = ClientViewEvents(params_, cycle, w, /*kick_seen=*/true);
+  }
+
+ private:
+  const sim::Params& params_;
+  uint64_t base_;
+  rl::Rng noise_;
 };
 
 /// One episode of `policy` from `start` with `engine` stepping the cycles: the same loop as
@@ -70,6 +101,7 @@ EvaluateMovePolicyWith(const M& mdp, const MovePolicy<typename M::State>& policy
   MoveEvalResult r;
   const std::unique_ptr<MovePolicy<typename M::State>> local = policy.Clone();
   for (size_t i = 0; i < starts.size(); ++i) {
+    engine->Episode(i);
     r.episodes.push_back(RunMoveEpisodeWith(mdp, local.get(), starts[i], engine, secondary));
     if (after_episode && !after_episode(i)) break;
   }

@@ -47,4 +47,14 @@ sim::Player StartPlayer(const sim::Params& params, sim::Side side, double body_r
   return w.players[0];
 }
 
+sim::StepEvents ClientViewEvents(const sim::Params& params, const MoveCycle& cycle,
+                                 const sim::WorldState& after, bool kick_seen) {
+  sim::StepEvents events;
+  const bool kickable = sim::KickModelOf(params, *cycle.player, cycle.ball).kickable;
+  events.kicks = kick_seen && kickable && cycle.commands[0].type == sim::CommandType::kKick ? 1 : 0;
+  events.ball_accelerated = events.kicks > 0;
+  events.ball_vel_after_accel = after.ball.vel / params.ball_decay;
+  return events;
+}
+
 }  // namespace stormer::skills

@@ -78,6 +78,13 @@ inline MoveCycle OnePlayerCycle(const sim::Player& player, const sim::Ball& ball
   return cycle;
 }
 
+/// The events of `cycle`'s step as a client sees them from the world `after` it: a kick took
+/// effect iff the player sent one (`kick_seen`: its fullstate flags it), it was a kick command
+/// and the ball was kickable before the step; its departure velocity is the observed ball
+/// velocity / ball_decay (the server shows no other: the ball's motion noise is in it).
+sim::StepEvents ClientViewEvents(const sim::Params& params, const MoveCycle& cycle,
+                                 const sim::WorldState& after, bool kick_seen);
+
 /// A move MDP whose transition is a MoveCycle (every move): the members
 ///   MoveCycle Cycle(const State& s, const sim::Command& c) const;
 ///   void Observe(const State& s, const sim::Command& c, const sim::WorldState& after,

@@ -6,7 +6,9 @@
 //
 // With an EngineBench (e.g. the real rcssserver, rcss/transfer/skill_transfer.h) every row is also
 // played on that engine, one episode at a time from the same starts, and its row printed beside
-// the libsim one (column engine).
+// the libsim one (column engine); the libsim rows then see what a client sees too
+// (LibsimClientEngine: the kick's departure velocity from the observed ball velocity, which
+// holds the ball's motion noise), one episode at a time.
 //
 // Start states are held-out set `test_set` (default 1, the benchmark set; set 0 is the trainers'
 // progress set, any other id a fresh set never used before), all disjoint from training.
@@ -94,10 +96,19 @@ std::vector<SkillBenchRow> BenchmarkMove(
     seconds[k] = std::chrono::duration<double>(Clock::now() - t0).count();
     return r;
   };
-  if (learned)
-    l = timed(0, [&] { return EvaluateMovePolicy<M>(mdp, *learned, starts, secondary); });
-  if (baseline)
-    b = timed(2, [&] { return EvaluateMovePolicy<M>(mdp, *baseline, starts, secondary); });
+  // With an engine, libsim plays as a client sees it (LibsimClientEngine), so that both rows
+  // measure the same thing; alone, with its own events and all threads.
+  const auto in_sim = [&](const MovePolicy<typename M::State>& policy) {
+    if constexpr (CycleMdp<M>) {
+      if (engine != nullptr) {
+        LibsimClientEngine client(mdp.params());
+        return EvaluateMovePolicyWith<M>(mdp, policy, starts, &client, secondary);
+      }
+    }
+    return EvaluateMovePolicy<M>(mdp, policy, starts, secondary);
+  };
+  if (learned) l = timed(0, [&] { return in_sim(*learned); });
+  if (baseline) b = timed(2, [&] { return in_sim(*baseline); });
   const auto on_engine = [&](const MovePolicy<typename M::State>& policy,
                              const std::string& name) -> std::optional<MoveEvalResult> {
     if (engine == nullptr || engine->Stopped()) return std::nullopt;

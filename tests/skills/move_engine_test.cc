@@ -71,5 +71,35 @@ TEST(MoveEngine, AnEpisodeThroughAnEngineIsTheEpisodeApplyPlays) {
   ExpectSameEpisodes(hold, &hold_baseline);
 }
 
+TEST(MoveEngine, LibsimAsAClientSeesItPlaysTheSameEpisodesButJudgesTheKickByItsObservedBall) {
+  const sim::Params params;
+  const std::vector<InterceptState> starts = rl::HeldOutStarts(InterceptMdp(params), 1, 30);
+  const InterceptMdp intercept(params);
+  const InterceptBaselinePolicy chase(&intercept);
+  LibsimClientEngine client(params);
+  // the intercept reads no step events: the client's view is libsim's, episode for episode
+  const MoveEvalResult plain = EvaluateMovePolicy(intercept, chase, starts);
+  const MoveEvalResult seen = EvaluateMovePolicyWith(intercept, chase, starts, &client);
+  ASSERT_EQ(seen.episodes.size(), plain.episodes.size());
+  for (size_t i = 0; i < plain.episodes.size(); ++i) {
+    EXPECT_EQ(seen.episodes[i].success, plain.episodes[i].success) << i;
+    EXPECT_EQ(seen.episodes[i].cycles, plain.episodes[i].cycles) << i;
+  }
+  // the kick's departure velocity is the observed one: the ball's motion noise is in it
+  const KickMdp kick(params, KickClassMdpSettings(2, KickEncoding::kK4));
+  const KickState s = rl::HeldOutStarts(kick, 1, 1).front();
+  const sim::Command c = sim::Command::Kick(60.0, 0.0);
+  const MoveCycle cycle = kick.Cycle(s, c);
+  sim::WorldState& w = MoveScratchWorld(*cycle.player, nullptr, cycle.ball, cycle.t, true, 7);
+  const sim::StepEvents truth = StepMoveWorld(
+      params, &w, std::span<const sim::Command>(cycle.commands.data(), cycle.num_commands), true);
+  const sim::StepEvents view = ClientViewEvents(params, cycle, w, true);
+  EXPECT_EQ(view.kicks, truth.kicks);
+  EXPECT_EQ(view.kicks, 1);
+  EXPECT_NEAR((view.ball_vel_after_accel - w.ball.vel / params.ball_decay).R(), 0.0, 1e-15);
+  EXPECT_GT((view.ball_vel_after_accel - truth.ball_vel_after_accel).R(), 1e-6);  // the noise
+  EXPECT_EQ(ClientViewEvents(params, cycle, w, false).kicks, 0);  // no kick flagged
+}
+
 }  // namespace
 }  // namespace stormer::skills
