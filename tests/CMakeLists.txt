@@ -46,7 +46,7 @@ if(TARGET stormer_tactics)
   stormer_test_dir(tactics_tests tactics stormer_tactics)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps)
-  stormer_test_dir(apps_tests apps stormer_sim stormer_rl nlohmann_json::nlohmann_json)
+  stormer_test_dir(apps_tests apps stormer_sim stormer_rl stormer_rcss nlohmann_json::nlohmann_json)
   if(TARGET apps_tests)
     # The tools under test are run from the build's bin directory.
     target_compile_definitions(apps_tests PRIVATE STORMER_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
