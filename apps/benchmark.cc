@@ -216,11 +216,12 @@ std::vector<Section> ServerSkillSections(const std::vector<const stormer::skills
     std::snprintf(
         buf, sizeof buf,
         "benchmark --skill %s --server: %d held-out starts per row (set %llu), greedy "
-        "policies, the server's physics (noise %s) in libsim and on rcssserver %s; agree: "
+        "policies, the server's physics (noise %s) on rcssserver %s and in libsim as a "
+        "client sees it (the kick's departure velocity from the observed ball); agree: "
         "episodes ending on the server as in libsim (same outcome, same cycles); episodes/s: "
-        "wall time of the row (libsim on %d threads)%s\n",
+        "wall time of the row (both one episode at a time)%s\n",
         defs[i]->name.c_str(), bench.episodes, static_cast<unsigned long long>(bench.test_set),
-        noise ? "on" : "off", on.binary.c_str(), omp_get_max_threads(),
+        noise ? "on" : "off", on.binary.c_str(),
         report.stopped && i + 1 == report.skills.size()
             ? "; interrupted: rows hold the episodes played"
             : "");
