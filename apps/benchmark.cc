@@ -157,16 +157,23 @@ std::function<void(const std::string&, int, int)> ServerProgress() {
   };
 }
 
-// The attack rows in libsim and on the real server (rcss/transfer/attack_transfer.h).
-Section ServerTacticsSection(const stormer::tactics::AttackBenchSettings& attack,
-                             const std::string& server, bool noise, bool* stopped) {
-  stormer::rcss::ServerAttackBenchSettings on;
+// The server side of a --server run (`auto`: FindServer's default); Ctrl-C stops it after the
+// current episode.
+stormer::rcss::ServerBenchSettings ServerSettings(const std::string& server, bool noise) {
+  stormer::rcss::ServerBenchSettings on;
   on.binary = stormer::rcss::FindServer(server == "auto" ? "" : server);
   on.noise = noise;
   on.stop = &stormer::apps::StopFlag();
   on.progress = ServerProgress();
   stormer::apps::InstallStopOnSigint(
       "benchmark: stopping after this episode (Ctrl-C again quits at once)\n");
+  return on;
+}
+
+// The attack rows in libsim and on the real server (rcss/transfer/attack_transfer.h).
+Section ServerTacticsSection(const stormer::tactics::AttackBenchSettings& attack,
+                             const std::string& server, bool noise, bool* stopped) {
+  const stormer::rcss::ServerBenchSettings on = ServerSettings(server, noise);
   Section s;
   const stormer::rcss::ServerAttackBenchReport report =
       stormer::rcss::RunAttackBenchmarkOnServer(attack, on, &s.notes);
@@ -195,13 +202,7 @@ std::vector<Section> ServerSkillSections(const std::vector<const stormer::skills
                                          const stormer::skills::SkillBenchSettings& bench,
                                          const std::string& server, bool noise, bool* stopped) {
   namespace skills = stormer::skills;
-  stormer::rcss::ServerSkillBenchSettings on;
-  on.binary = stormer::rcss::FindServer(server == "auto" ? "" : server);
-  on.noise = noise;
-  on.stop = &stormer::apps::StopFlag();
-  on.progress = ServerProgress();
-  stormer::apps::InstallStopOnSigint(
-      "benchmark: stopping after this episode (Ctrl-C again quits at once)\n");
+  const stormer::rcss::ServerBenchSettings on = ServerSettings(server, noise);
   const stormer::rcss::ServerSkillBenchReport report =
       stormer::rcss::RunSkillBenchmarkOnServer(defs, bench, on);
   *stopped = report.stopped;

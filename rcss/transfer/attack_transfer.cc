@@ -1,7 +1,6 @@
 #include "rcss/transfer/attack_transfer.h"
 
 #include "rcss/server.h"
-#include "rcss/transfer/skill_transfer.h"
 #include "tactics/attack_env.h"
 
 namespace stormer::rcss {
@@ -65,13 +64,13 @@ sim::StepEvents ServerAttackEngine::Step(sim::WorldState* world,
 }
 
 ServerAttackBenchReport RunAttackBenchmarkOnServer(tactics::AttackBenchSettings settings,
-                                                   const ServerAttackBenchSettings& server,
+                                                   const ServerBenchSettings& server,
                                                    std::vector<std::string>* notes) {
   ServerAttackBenchReport report;
   const std::vector<std::string> tasks = settings.tasks;
   const sim::Params preset = sim::LoadPreset(settings.preset);
   for (const std::string& task : tasks) {
-    if (server.stop != nullptr && server.stop->load()) break;
+    if (server.Stopped()) break;
     const tactics::AttackEnv env = tactics::MakeAttackEnv(task, settings.preset, settings.nets_dir);
     ServerOptions options;
     options.binary = server.binary;

@@ -17,13 +17,12 @@
 // Everything the policies see after the start comes from the server.
 #pragma once
 
-#include <atomic>
-#include <functional>
 #include <string>
 #include <vector>
 
 #include "rcss/protocol.h"
 #include "rcss/session.h"
+#include "rcss/transfer/server_bench.h"
 #include "tactics/attack_bench.h"
 #include "tactics/attack_engine.h"
 
@@ -48,15 +47,6 @@ class ServerAttackEngine : public tactics::AttackEngine {
   int server_time_ = 0;  // the server's time at the last cycle seen
 };
 
-/// The server side of an attack benchmark.
-struct ServerAttackBenchSettings {
-  std::string binary;  // the rcssserver executable (FindServer)
-  bool noise = true;   // false: the server without noise, every episode checked against libsim
-  // After each server episode: the row ("2v1 greedy"), episodes done, episodes of the row.
-  std::function<void(const std::string& row, int done, int total)> progress;
-  const std::atomic<bool>* stop = nullptr;  // set: stop after the current episode
-};
-
 /// What an attack benchmark on the server found.
 struct ServerAttackBenchReport {
   std::vector<tactics::AttackBenchRow> rows;
@@ -67,7 +57,7 @@ struct ServerAttackBenchReport {
 /// with every row also on the server: one server per task (its player count), its physics
 /// checked against the preset's as the skill benchmark does (rcss/transfer/skill_transfer.h).
 ServerAttackBenchReport RunAttackBenchmarkOnServer(tactics::AttackBenchSettings settings,
-                                                   const ServerAttackBenchSettings& server,
+                                                   const ServerBenchSettings& server,
                                                    std::vector<std::string>* notes);
 
 }  // namespace stormer::rcss

@@ -6,20 +6,9 @@
 
 namespace stormer::rcss {
 
-void CheckServerPhysics(const sim::Params& preset, const std::string& preset_name,
-                        const ServerProcess& process, const Session& session) {
-  const std::vector<std::string> differences =
-      sim::ParamDifferences(WithServerArguments(preset, process.arguments()), session.params());
-  if (!differences.empty()) {
-    throw ServerError("the rcssserver at " + process.binary() + " does not run preset " +
-                      preset_name + "'s physics: " + std::to_string(differences.size()) +
-                      " parameters differ (first: " + differences.front() + ", preset / server)");
-  }
-}
-
 ServerSkillBenchReport RunSkillBenchmarkOnServer(const std::vector<const skills::SkillDef*>& defs,
                                                  skills::SkillBenchSettings settings,
-                                                 const ServerSkillBenchSettings& server) {
+                                                 const ServerBenchSettings& server) {
   if (settings.presets.size() != 1) {
     throw ServerError("the server runs one physics: name one preset (e.g. --presets v19)");
   }

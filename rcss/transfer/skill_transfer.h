@@ -7,32 +7,15 @@
 // noise-free runs each server episode is checked against (column agree).
 #pragma once
 
-#include <atomic>
-#include <functional>
 #include <string>
 #include <vector>
 
 #include "libsim/params.h"
-#include "rcss/server.h"
-#include "rcss/session.h"
+#include "rcss/transfer/server_bench.h"
 #include "skills/common/skill_bench.h"
 #include "skills/common/skill_def.h"
 
 namespace stormer::rcss {
-
-/// Throws ServerError unless the server reports `preset`'s physics as its arguments change it
-/// (noise off, no halves, ...), naming the first parameter that differs.
-void CheckServerPhysics(const sim::Params& preset, const std::string& preset_name,
-                        const ServerProcess& process, const Session& session);
-
-/// The server side of a skill benchmark.
-struct ServerSkillBenchSettings {
-  std::string binary;  // the rcssserver executable (FindServer)
-  bool noise = true;   // false: the server without noise, every episode checked against libsim
-  // After each server episode: the row ("kick-2.5 learned"), episodes done, episodes of the row.
-  std::function<void(const std::string& row, int done, int total)> progress;
-  const std::atomic<bool>* stop = nullptr;  // set: stop after the current episode
-};
 
 /// What a skill benchmark on the server found.
 struct ServerSkillBenchReport {
@@ -45,6 +28,6 @@ struct ServerSkillBenchReport {
 /// missing, dying or silent, other physics), skills::SkillError and rl::FileError (nets).
 ServerSkillBenchReport RunSkillBenchmarkOnServer(const std::vector<const skills::SkillDef*>& defs,
                                                  skills::SkillBenchSettings settings,
-                                                 const ServerSkillBenchSettings& server);
+                                                 const ServerBenchSettings& server);
 
 }  // namespace stormer::rcss

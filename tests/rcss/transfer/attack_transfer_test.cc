@@ -45,7 +45,7 @@ TEST(AttackTransfer, WithNoiseOffEveryTasksRowsOnTheServerEndAsInLibsim) {
   settings.tasks = {"2v1", "2v2", "3v2"};
   settings.defenders = {"chase"};
   settings.episodes = 3;
-  ServerAttackBenchSettings server;
+  ServerBenchSettings server;
   server.binary = binary;
   server.noise = false;
   int progress = 0;

@@ -23,7 +23,7 @@ TEST(SkillTransfer, WithNoiseOffEveryMovesRowsOnTheServerEndAsInLibsim) {
   skills::SkillBenchSettings settings;
   settings.presets = {"v19"};
   settings.episodes = 6;
-  ServerSkillBenchSettings server;
+  ServerBenchSettings server;
   server.binary = binary;
   server.noise = false;
   int progress = 0;
