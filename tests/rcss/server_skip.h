@@ -8,6 +8,7 @@
 #include <string>
 
 #include "rcss/server.h"
+#include "rcss/session.h"
 
 /// Declares `binary`, the server (rcss::FindServer), or skips the test with a message.
 #define SKIP_WITHOUT_SERVER(binary)                                                          \
@@ -16,3 +17,20 @@
     GTEST_SKIP() << "rcssserver not built (scripts/rcssserver.sh, or set RCSS_SERVER): the " \
                     "integration tests against the real server are skipped";                 \
   }
+
+namespace stormer::rcss::testing {
+
+/// A server started with `noise` and a session with players l1 and r1, in lockstep (what the
+/// move transfer runs on).
+struct TwoPlayerServer {
+  TwoPlayerServer(const std::string& binary, bool noise)
+      : server(ServerProcess::Start({.binary = binary, .noise = noise})), session(&server) {
+    session.AddPlayer(sim::Side::kLeft, false);
+    session.AddPlayer(sim::Side::kRight, false);
+    session.Start();
+  }
+  ServerProcess server;
+  Session session;
+};
+
+}  // namespace stormer::rcss::testing

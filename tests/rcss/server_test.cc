@@ -150,13 +150,8 @@ TEST(RcssServer, ARelativeBinaryPathStartsTheServerAndItReportsThePresetsPhysics
 
 TEST(RcssServer, AnIdleSessionLetsTheServerRunOnAndResumesInStep) {
   SKIP_WITHOUT_SERVER(binary);
-  ServerOptions options;
-  options.binary = binary;
-  ServerProcess server = ServerProcess::Start(options);
-  Session session(&server);
-  session.AddPlayer(sim::Side::kLeft, false);
-  session.AddPlayer(sim::Side::kRight, false);
-  session.Start();
+  testing::TwoPlayerServer two(binary, /*noise=*/true);
+  Session& session = two.session;
   const int t0 = session.AwaitCycle().time;
   for (int round = 0; round < 2; ++round) {
     // longer than the server waits for an answer (1.25 s): without Idle it would step on alone
@@ -171,7 +166,7 @@ TEST(RcssServer, AnIdleSessionLetsTheServerRunOnAndResumesInStep) {
     ASSERT_EQ(next.fullstate.size(), 2u);
     EXPECT_NEAR(next.fullstate[0].ball_pos.x, 1.0, 1e-4);
   }
-  EXPECT_TRUE(server.Alive());
+  EXPECT_TRUE(two.server.Alive());
 }
 
 }  // namespace

@@ -51,14 +51,8 @@ Agreement Compare(Session* session, const M& mdp, P* policy, int episodes) {
 
 TEST(MoveTransfer, WithNoiseOffTheInterceptAndTheKickEndOnTheServerAsInLibsim) {
   SKIP_WITHOUT_SERVER(binary);
-  ServerOptions options;
-  options.binary = binary;
-  options.noise = false;
-  ServerProcess server = ServerProcess::Start(options);
-  Session session(&server);
-  session.AddPlayer(sim::Side::kLeft, false);
-  session.AddPlayer(sim::Side::kRight, false);
-  session.Start();
+  testing::TwoPlayerServer two(binary, /*noise=*/false);
+  Session& session = two.session;
   const sim::Params& params = session.params();  // the server's: noise off
 
   const skills::InterceptMdp intercept(params);
@@ -72,7 +66,7 @@ TEST(MoveTransfer, WithNoiseOffTheInterceptAndTheKickEndOnTheServerAsInLibsim) {
   const Agreement k = Compare(&session, kick, &baseline, 12);
   EXPECT_EQ(k.agree, k.n) << k.first_difference;
   EXPECT_GT(k.successes_server, 0);
-  EXPECT_TRUE(server.Alive());
+  EXPECT_TRUE(two.server.Alive());
 }
 
 }  // namespace

@@ -55,14 +55,8 @@ TEST(SkillTransfer, WithNoiseOffEveryMovesRowsOnTheServerEndAsInLibsim) {
 
 TEST(SkillTransfer, AStartIsPlacedExactlyWhereTheLastEpisodeLeftAPlayer) {
   SKIP_WITHOUT_SERVER(binary);
-  ServerOptions options;
-  options.binary = binary;
-  options.noise = false;
-  ServerProcess server = ServerProcess::Start(options);
-  Session session(&server);
-  session.AddPlayer(sim::Side::kLeft, false);
-  session.AddPlayer(sim::Side::kRight, false);
-  session.Start();
+  testing::TwoPlayerServer two(binary, /*noise=*/false);
+  Session& session = two.session;
   const sim::Params& params = session.params();
   ServerMoveEngine engine(&session);
   sim::WorldState w = sim::MakeWorld(params, 1);
