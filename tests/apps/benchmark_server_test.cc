@@ -63,7 +63,9 @@ TEST(BenchmarkServer, CtrlCStopsAfterTheCurrentEpisodeWithThePartialRows) {
   EXPECT_GT(rows[1]["n"].get<int>(), 0);
   EXPECT_LT(rows[1]["n"].get<int>(), 3000);
   for (const auto& r : rows) {
-    if (r["engine"] == "rcssserver") EXPECT_LT(r["n"].get<int>(), 3000);
+    if (r["engine"] == "rcssserver") {
+      EXPECT_LT(r["n"].get<int>(), 3000);
+    }
   }
 }
 
