@@ -24,10 +24,16 @@ namespace stormer::rcss::testing {
 /// move transfer runs on).
 struct TwoPlayerServer {
   TwoPlayerServer(const std::string& binary, bool noise)
-      : server(ServerProcess::Start({.binary = binary, .noise = noise})), session(&server) {
+      : server(ServerProcess::Start(Options(binary, noise))), session(&server) {
     session.AddPlayer(sim::Side::kLeft, false);
     session.AddPlayer(sim::Side::kRight, false);
     session.Start();
+  }
+  static ServerOptions Options(const std::string& binary, bool noise) {
+    ServerOptions o;
+    o.binary = binary;
+    o.noise = noise;
+    return o;
   }
   ServerProcess server;
   Session session;
