@@ -98,7 +98,7 @@ TEST(MoveEngine, LibsimAsAClientSeesItPlaysTheSameEpisodesButJudgesTheKickByItsO
   EXPECT_EQ(view.kicks, 1);
   EXPECT_NEAR((view.ball_vel_after_accel - w.ball.vel / params.ball_decay).R(), 0.0, 1e-15);
   EXPECT_GT((view.ball_vel_after_accel - truth.ball_vel_after_accel).R(), 1e-6);  // the noise
-  EXPECT_EQ(ClientViewEvents(params, cycle, w, false).kicks, 0);  // no kick flagged
+  EXPECT_EQ(ClientViewEvents(params, cycle, w, false).kicks, 0);                  // no kick flagged
 }
 
 }  // namespace
