@@ -1,6 +1,7 @@
 #include "rcss/transfer/attack_transfer.h"
 
 #include "rcss/server.h"
+#include "rcss/transfer/move_transfer.h"
 #include "tactics/attack_env.h"
 
 namespace stormer::rcss {
@@ -32,20 +33,13 @@ void ServerAttackEngine::Begin(const sim::WorldState& start) {
                            " players in the start, " + std::to_string(session_->num_players()) +
                            " clients");
   }
-  // Every player steps aside first (see ServerMoveEngine::Begin): spots 4 m apart on the far
-  // touch line.
+  // every player steps aside first (StepAside), then the ball and the players take their places
   for (int i = 0; i < start.num_players; ++i) {
-    const sim::Player& p = start.players[i];
-    session_->Trainer(TrainerMovePlayer(session_->team(p.side), p.unum, {-50.0 + 4.0 * i, 33.0},
-                                        0.0, {0.0, 0.0}));
+    StepAside(session_, start.players[i].side, start.players[i].unum, i);
   }
   session_->Trainer(TrainerChangeMode(sim::PlayMode::kPlayOn));
   session_->Trainer(TrainerMoveBall(start.ball.pos, start.ball.vel));
-  for (int i = 0; i < start.num_players; ++i) {
-    const sim::Player& p = start.players[i];
-    session_->Trainer(
-        TrainerMovePlayer(session_->team(p.side), p.unum, p.pos, sim::Rad2Deg(p.body), p.vel));
-  }
+  for (int i = 0; i < start.num_players; ++i) PlacePlayer(session_, start.players[i]);
   session_->Trainer("(recover)");
 }
 

@@ -21,25 +21,25 @@ void ServerCycleWorld(const sim::Params& params, const skills::MoveCycle& cycle,
   *events = skills::ClientViewEvents(params, cycle, *after, flagged);
 }
 
+void StepAside(Session* session, sim::Side side, int unum, int slot) {
+  session->Trainer(
+      TrainerMovePlayer(session->team(side), unum, {-50.0 + 4.0 * slot, 33.0}, 0.0, {0.0, 0.0}));
+}
+
+void PlacePlayer(Session* session, const sim::Player& p) {
+  session->Trainer(
+      TrainerMovePlayer(session->team(p.side), p.unum, p.pos, sim::Rad2Deg(p.body), p.vel));
+}
+
 void ServerMoveEngine::Begin(const skills::MoveCycle& first) {
   session_->AwaitCycle();  // the think phase the start is placed in
-  // rcssserver resolves collisions at every trainer move (Stadium::movePlayer calls
-  // collisions()): a player placed onto one still standing where the last episode left it is
-  // pushed off (and so is the ball). So both players first leave for spots of their own, away
-  // from everything; then the ball and the players take their start places.
-  for (int unum = 1; unum <= 2; ++unum) {
-    const sim::Side side = unum == 1 ? sim::Side::kLeft : sim::Side::kRight;
-    session_->Trainer(
-        TrainerMovePlayer(session_->team(side), 1, kStagingSpots[unum - 1], 0.0, {0.0, 0.0}));
-  }
+  // both players step aside first (StepAside), then the ball and the players take their places
+  StepAside(session_, sim::Side::kLeft, 1, 0);
+  StepAside(session_, sim::Side::kRight, 1, 1);
   session_->Trainer(TrainerMoveBall(first.ball.pos, first.ball.vel));
-  const sim::Player& p = *first.player;
-  session_->Trainer(
-      TrainerMovePlayer(session_->team(p.side), p.unum, p.pos, sim::Rad2Deg(p.body), p.vel));
+  PlacePlayer(session_, *first.player);
   if (first.second != nullptr) {
-    const sim::Player& q = *first.second;
-    session_->Trainer(
-        TrainerMovePlayer(session_->team(q.side), q.unum, q.pos, sim::Rad2Deg(q.body), q.vel));
+    PlacePlayer(session_, *first.second);
   } else {
     session_->Trainer(
         TrainerMovePlayer(session_->team(sim::Side::kRight), 1, kParkedPlayer, 0.0, {0.0, 0.0}));

@@ -29,8 +29,15 @@ namespace stormer::rcss {
 
 /// Where the second player waits when the move has none.
 inline constexpr sim::Vec2 kParkedPlayer = {-40.0, -30.0};
-/// Where l1 and r1 stand for a moment while an episode's start is placed (see Begin).
-inline constexpr sim::Vec2 kStagingSpots[2] = {{-50.0, 33.0}, {50.0, 33.0}};
+/// rcssserver resolves collisions at every trainer move (Stadium::movePlayer calls
+/// collisions()): a player placed onto one still standing where the last episode left it is
+/// pushed off (and so is the ball). So before a start is placed, each of the session's players
+/// steps aside: player `slot` (its AddPlayer index) to a spot of its own, 4 m apart along the
+/// far touch line.
+void StepAside(Session* session, sim::Side side, int unum, int slot);
+
+/// The trainer places player `p` (its side and number) as `p` has it: position, body, velocity.
+void PlacePlayer(Session* session, const sim::Player& p);
 
 /// The world of a move's cycle as the server shows it after the step (see the file comment).
 void ServerCycleWorld(const sim::Params& params, const skills::MoveCycle& cycle,
