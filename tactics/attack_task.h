@@ -18,11 +18,15 @@
 // straight run at full power, the server's maxpower) and goes there, turning first when the
 // direction is more than turn_threshold_deg off its body. No player of either side is slowed.
 //
-// Calibration (README "Calibration"). Only the start sampler was tuned, ONCE, with the greedy
-// baseline alone and before any learned policy was trained, on calibration set 2 (neither the
-// benchmark set 1 nor the progress set 0), so that greedy scores within 5 points of the paper's
-// 35 % (2v1) and 10 % (2v2) there; the numbers are frozen and pinned by
-// tests/tactics/attack_calibration_test.cc.
+// Calibration (README "Calibration"). Only the start sampler is tuned, with the greedy baseline
+// alone and before any learned policy is trained, on calibration set 2 (neither the benchmark
+// set 1 nor the progress set 0), so that greedy scores within 5 points of the paper's 35 % (2v1)
+// and 10 % (2v2) there; the numbers are frozen and pinned by
+// tests/tactics/attack_calibration_test.cc. The second freeze moved the ball from 0.6 m (METHODS'
+// figure) to 0.7 m in front of A1: 0.6 m is exactly what a full-power dash from rest covers, so
+// a first-cycle dribble put A1's centre on the ball's, which the server separates at a random
+// angle of its own (and with noise on, nearly so, pushing the ball aside); then the sampler was
+// calibrated again.
 #pragma once
 
 #include <cstdint>
@@ -48,16 +52,16 @@ struct AttackSettings {
   int max_cycles = 300;      // timeout (failure), cycles
 
   // Start states (METHODS.md §3.4). Attacker 1 has the ball in front of it.
-  double a1_goal_dist_min = 20.0;  // A1's distance from the goal centre U[min, max], m
-  double a1_goal_dist_max = 30.0;
+  double a1_goal_dist_min = 27.0;  // A1's distance from the goal centre U[min, max], m
+  double a1_goal_dist_max = 37.0;
   double a1_bearing_max_deg = 40.0;  // A1's bearing from the goal axis U[-this, this], deg
-  double ball_offset = 0.6;          // ball this far in front of A1's body, m
+  double ball_offset = 0.7;          // ball this far in front of A1's body, m (not 0.6: below)
   double body_spread_deg = 45.0;     // attackers' bodies face the goal +- this, deg
   double a2_dist_min = 5.0;          // A2 at U[min, max] m from A1, in the attacking half
   double a2_dist_max = 15.0;
   double def_fraction_min = 0.25;  // each defender at this fraction of the way ball -> goal centre
-  double def_fraction_max = 0.8;
-  double def_offset_max = 4.0;     // shifted perpendicular by U[-this, this], m
+  double def_fraction_max = 0.6;
+  double def_offset_max = 5.0;     // shifted perpendicular by U[-this, this], m
   double min_separation = 2.0;     // all players at least this far apart, m
   double def_ball_min_dist = 3.0;  // defenders at least this far from the ball, m
 

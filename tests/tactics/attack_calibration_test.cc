@@ -19,9 +19,9 @@ namespace {
 
 TEST(AttackCalibration, TheTaskNumbersAreFrozen) {
   const std::string common =
-      " step_cost=0.002 max_cycles=300 a1_goal_dist=[20,30] a1_bearing_max_deg=40 "
-      "ball_offset=0.6 body_spread_deg=45 a2_dist=[5,15] def_fraction=[0.25,0.8] "
-      "def_offset_max=4 min_separation=2 def_ball_min_dist=3 turn_threshold_deg=10 "
+      " step_cost=0.002 max_cycles=300 a1_goal_dist=[27,37] a1_bearing_max_deg=40 "
+      "ball_offset=0.7 body_spread_deg=45 a2_dist=[5,15] def_fraction=[0.25,0.6] "
+      "def_offset_max=5 min_separation=2 def_ball_min_dist=3 turn_threshold_deg=10 "
       "reach_horizon=60";
   EXPECT_EQ(DescribeAttackSettings(FindAttackTask("2v1").Settings()), "num_defenders=1" + common);
   EXPECT_EQ(DescribeAttackSettings(FindAttackTask("2v2").Settings()), "num_defenders=2" + common);
@@ -56,8 +56,8 @@ TEST(AttackCalibration, GreedyIsWithinFivePointsOfThePaperOnTheCalibrationSet) {
   const AttackEnv b = MakeAttackEnv("2v2", "v19", "");
   const int g1 = Goals(a, "greedy", 2000);
   const int g2 = Goals(b, "greedy", 2000);
-  EXPECT_EQ(g1, 716);  // 35.8 %
-  EXPECT_EQ(g2, 202);  // 10.1 %
+  EXPECT_EQ(g1, 748);  // 37.4 %
+  EXPECT_EQ(g2, 184);  // 9.2 %
   EXPECT_LE(std::fabs(g1 / 2000.0 - 0.35), 0.05);
   EXPECT_LE(std::fabs(g2 / 2000.0 - 0.10), 0.05);
 }
@@ -66,11 +66,53 @@ TEST(AttackCalibration, TheOtherBaselinesAreFrozen) {
   const AttackEnv a = MakeAttackEnv("2v1", "v19", "");
   const AttackEnv b = MakeAttackEnv("2v2", "v19", "");
   const AttackEnv c = MakeAttackEnv("3v2", "v19", "");
-  EXPECT_EQ(Goals(a, "script", 2000), 629);
-  EXPECT_EQ(Goals(b, "script", 2000), 244);
-  EXPECT_EQ(Goals(a, "rules", 2000), 989);
+  EXPECT_EQ(Goals(a, "script", 2000), 584);
+  EXPECT_EQ(Goals(b, "script", 2000), 270);
+  EXPECT_EQ(Goals(a, "rules", 2000), 1066);
   EXPECT_EQ(Goals(b, "rules", 2000), 577);
-  EXPECT_EQ(Goals(c, "greedy", 2000), 204);
+  EXPECT_EQ(Goals(c, "greedy", 2000), 200);
+}
+
+// The second freeze's reason: with the ball 0.6 m in front of A1 at rest, exactly one
+// full-power dash from rest, a first-cycle dribble put A1's centre on the ball's, which the
+// server separates at a random angle of its own: a noise-free episode could then not be
+// reproduced on rcssserver (issue: play on the real rcssserver). No baseline's noise-free
+// episode separates coincident objects at a random angle now.
+TEST(AttackCalibration, NoNoiseFreeEpisodeSeparatesCoincidentObjectsAtRandom) {
+  for (const char* task : {"2v1", "2v2", "3v2"}) {
+    AttackEnv env = MakeAttackEnv(task, "v19", "");
+    env.params.ball_rand = 0.0;
+    env.params.player_rand = 0.0;
+    env.params.kick_rand = 0.0;
+    for (const AttackBaselineDef& b : AttackBaselines()) {
+      AttackEvalSettings e;
+      e.set = 1;
+      e.episodes = 300;
+      const AttackEvalResult r = EvaluateAttack(
+          env, EachAttacker(env.num_attackers(), [&env, &b](int) { return b.make(env); }), e);
+      int random = 0;
+      for (const AttackEpisodeRecord& episode : r.episodes) random += episode.random_separation;
+      EXPECT_EQ(random, 0) << task << " " << b.name;
+    }
+  }
+  // The old offset, for contrast: greedy's first dribble lands on the ball.
+  AttackSettings old = FindAttackTask("2v1").Settings();
+  old.ball_offset = 0.6;
+  AttackEnv env = MakeAttackEnv(old, sim::LoadPreset("v19"));
+  env.params.ball_rand = 0.0;
+  env.params.player_rand = 0.0;
+  env.params.kick_rand = 0.0;
+  AttackEvalSettings e;
+  e.set = 1;
+  e.episodes = 300;
+  const AttackEvalResult r =
+      EvaluateAttack(env,
+                     EachAttacker(env.num_attackers(),
+                                  [&env](int) { return FindAttackBaseline("greedy")->make(env); }),
+                     e);
+  int random = 0;
+  for (const AttackEpisodeRecord& episode : r.episodes) random += episode.random_separation;
+  EXPECT_GT(random, 30);
 }
 
 // The estimates on scenes whose answer is plain (observation frame: goal centre at the origin).
