@@ -38,9 +38,9 @@ rm -f "$out"/*.ckpt
 # of the table (train-attack --list-learners) with seeds 1, 2, 3; the shipped file is the seed
 # whose best curve point has the highest progress-set rate (column successes of the CSV; ties:
 # the lower seed). The online learners run 40000 episodes in 2v1 / 2v2 and 20000 in 3v2; NFQ
-# 6000 (fits are its cost); rollout 4000 (its rollouts are its cost), its episodes played at
-# first with rules' moves, the share falling linearly to none, and in 2v1 / 2v2 a second
-# iteration of 4000 over the first's policy (in 3v2 two iterations would take about 22 minutes).
+# 6000 (fits are its cost); rollout 4000 (its rollouts are its cost; 3000 in 3v2), its episodes
+# played at first with rules' moves, the share falling linearly to none, then a second iteration
+# of 4000 (2000 in 3v2, to stay within 15 minutes per seed) over the first's policy.
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for task in 2v1 2v2 3v2; do
@@ -49,17 +49,21 @@ for task in 2v1 2v2 3v2; do
     extra=(--episodes 40000)
     [ "$task" = 3v2 ] && extra=(--episodes 20000)
     [ "$learner" = nfq ] && extra=(--episodes 6000)
-    [ "$learner" = rollout ] && extra=(--episodes 4000 --teacher rules --teacher-start 1 --teacher-end 0)
+    rollout_first=4000
+    rollout_second=4000
+    [ "$task" = 3v2 ] && rollout_first=3000 && rollout_second=2000
+    [ "$learner" = rollout ] &&
+      extra=(--episodes "$rollout_first" --teacher rules --teacher-start 1 --teacher-end 0)
     best=""
     best_goals=-1
     for seed in 1 2 3; do
       base="$work/tactic-$task-$learner-v19-seed$seed"
       "$bin/train-attack" --task "$task" --learner "$learner" --seed "$seed" --threads "$threads" --quiet \
         "${extra[@]}" --out "$base.net"
-      if [ "$learner" = rollout ] && [ "$task" != 3v2 ]; then
+      if [ "$learner" = rollout ]; then
         # The second iteration: rollouts played by the first iteration's greedy policy.
         "$bin/train-attack" --task "$task" --learner rollout --seed "$seed" --threads "$threads" \
-          --quiet --episodes 4000 --rollout-nets "$base.net" --out "$base-2.net"
+          --quiet --episodes "$rollout_second" --rollout-nets "$base.net" --out "$base-2.net"
         base="$base-2"
       fi
       goals=$(tail -n +2 "$base.csv" | cut -d, -f6 | sort -n | tail -1)
