@@ -73,6 +73,24 @@ TEST(AttackCalibration, TheOtherBaselinesAreFrozen) {
   EXPECT_EQ(Goals(c, "greedy", 2000), 200);
 }
 
+// Episodes of held-out set 1 (of 300) whose noise-free run separated coincident objects at a
+// random angle, with every attacker playing `baseline`.
+int RandomSeparations(AttackEnv env, const std::string& baseline) {
+  env.params.ball_rand = 0.0;
+  env.params.player_rand = 0.0;
+  env.params.kick_rand = 0.0;
+  const AttackBaselineDef* def = FindAttackBaseline(baseline);
+  EXPECT_NE(def, nullptr) << baseline;
+  AttackEvalSettings e;
+  e.set = 1;
+  e.episodes = 300;
+  const AttackEvalResult r = EvaluateAttack(
+      env, EachAttacker(env.num_attackers(), [&env, def](int) { return def->make(env); }), e);
+  int random = 0;
+  for (const AttackEpisodeRecord& episode : r.episodes) random += episode.random_separation;
+  return random;
+}
+
 // The second freeze's reason: with the ball 0.6 m in front of A1 at rest, exactly one
 // full-power dash from rest, a first-cycle dribble put A1's centre on the ball's, which the
 // server separates at a random angle of its own: a noise-free episode could then not be
@@ -80,39 +98,15 @@ TEST(AttackCalibration, TheOtherBaselinesAreFrozen) {
 // episode separates coincident objects at a random angle now.
 TEST(AttackCalibration, NoNoiseFreeEpisodeSeparatesCoincidentObjectsAtRandom) {
   for (const char* task : {"2v1", "2v2", "3v2"}) {
-    AttackEnv env = MakeAttackEnv(task, "v19", "");
-    env.params.ball_rand = 0.0;
-    env.params.player_rand = 0.0;
-    env.params.kick_rand = 0.0;
+    const AttackEnv env = MakeAttackEnv(task, "v19", "");
     for (const AttackBaselineDef& b : AttackBaselines()) {
-      AttackEvalSettings e;
-      e.set = 1;
-      e.episodes = 300;
-      const AttackEvalResult r = EvaluateAttack(
-          env, EachAttacker(env.num_attackers(), [&env, &b](int) { return b.make(env); }), e);
-      int random = 0;
-      for (const AttackEpisodeRecord& episode : r.episodes) random += episode.random_separation;
-      EXPECT_EQ(random, 0) << task << " " << b.name;
+      EXPECT_EQ(RandomSeparations(env, b.name), 0) << task << " " << b.name;
     }
   }
-  // The old offset, for contrast: greedy's first dribble lands on the ball.
+  // The same starts with the ball at 0.6 m, for contrast: greedy's first dribble lands on it.
   AttackSettings old = FindAttackTask("2v1").Settings();
   old.ball_offset = 0.6;
-  AttackEnv env = MakeAttackEnv(old, sim::LoadPreset("v19"));
-  env.params.ball_rand = 0.0;
-  env.params.player_rand = 0.0;
-  env.params.kick_rand = 0.0;
-  AttackEvalSettings e;
-  e.set = 1;
-  e.episodes = 300;
-  const AttackEvalResult r =
-      EvaluateAttack(env,
-                     EachAttacker(env.num_attackers(),
-                                  [&env](int) { return FindAttackBaseline("greedy")->make(env); }),
-                     e);
-  int random = 0;
-  for (const AttackEpisodeRecord& episode : r.episodes) random += episode.random_separation;
-  EXPECT_GT(random, 30);
+  EXPECT_GT(RandomSeparations(MakeAttackEnv(old, sim::LoadPreset("v19")), "greedy"), 30);
 }
 
 // The estimates on scenes whose answer is plain (observation frame: goal centre at the origin).
