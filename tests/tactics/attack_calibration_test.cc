@@ -37,18 +37,21 @@ TEST(AttackCalibration, TheTaskNumbersAreFrozen) {
   EXPECT_EQ(r.lane_weight, 2.0);
 }
 
-int Goals(const AttackEnv& env, const std::string& baseline, int episodes) {
-  const AttackBaselineDef* def = nullptr;
-  for (const AttackBaselineDef& b : AttackBaselines()) {
-    if (b.name == baseline) def = &b;
-  }
+// Episodes 0..episodes-1 of held-out set `set` with every attacker playing `baseline`.
+AttackEvalResult PlayBaseline(const AttackEnv& env, const std::string& baseline, uint64_t set,
+                              int episodes) {
+  const AttackBaselineDef* def = FindAttackBaseline(baseline);
   EXPECT_NE(def, nullptr) << baseline;
   AttackEvalSettings e;
-  e.set = 2;  // the calibration set: neither the benchmark set (1) nor the progress set (0)
+  e.set = set;
   e.episodes = episodes;
-  const AttackEvalResult r = EvaluateAttack(
+  return EvaluateAttack(
       env, EachAttacker(env.num_attackers(), [&env, def](int) { return def->make(env); }), e);
-  return static_cast<int>(r.summary.successes);
+}
+
+// Goals on the calibration set 2: neither the benchmark set (1) nor the progress set (0).
+int Goals(const AttackEnv& env, const std::string& baseline, int episodes) {
+  return static_cast<int>(PlayBaseline(env, baseline, 2, episodes).summary.successes);
 }
 
 TEST(AttackCalibration, GreedyIsWithinFivePointsOfThePaperOnTheCalibrationSet) {
@@ -79,15 +82,10 @@ int RandomSeparations(AttackEnv env, const std::string& baseline) {
   env.params.ball_rand = 0.0;
   env.params.player_rand = 0.0;
   env.params.kick_rand = 0.0;
-  const AttackBaselineDef* def = FindAttackBaseline(baseline);
-  EXPECT_NE(def, nullptr) << baseline;
-  AttackEvalSettings e;
-  e.set = 1;
-  e.episodes = 300;
-  const AttackEvalResult r = EvaluateAttack(
-      env, EachAttacker(env.num_attackers(), [&env, def](int) { return def->make(env); }), e);
   int random = 0;
-  for (const AttackEpisodeRecord& episode : r.episodes) random += episode.random_separation;
+  for (const AttackEpisodeRecord& episode : PlayBaseline(env, baseline, 1, 300).episodes) {
+    random += episode.random_separation;
+  }
   return random;
 }
 
