@@ -18,8 +18,9 @@
 //   $RCSS_SERVER or build/rcssserver, built by scripts/rcssserver.sh; the attack with one client
 //   per player): each row in libsim and on the server side by side (column engine),
 //   with episodes per second; `--noise off` runs the server without noise and counts the
-//   episodes that end as libsim's noise-free run (column agree). Ctrl-C stops after the current
-//   episode and prints the rows so far (exit 130).
+//   episodes that end as libsim's noise-free run (column agree; the attack's as its clients
+//   see it, deciding on the numbers the server prints, column exact beside it). Ctrl-C stops after
+//   the current episode and prints the rows so far (exit 130).
 // - `--decide NAME|all` times the learned skills' decisions per second on one core.
 // - `--soak` plays long refereed 2v2 and 11v11 games under random legal and illegal commands
 //   for --cycles cycles, checking the simulator's invariants every cycle (libsim/soak.h); prints
@@ -181,13 +182,15 @@ Section ServerTacticsSection(const stormer::tactics::AttackBenchSettings& attack
   for (const stormer::tactics::AttackBenchRow& r : report.rows) {
     s.rows.push_back(stormer::tactics::ResultRow(r));
   }
-  char buf[768];
+  char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "benchmark --tactics --server: preset %s, %d held-out episodes per row (set %llu), "
                 "the server's physics (noise %s, its referee on) in libsim and on rcssserver %s "
                 "(one client per player); agree: episodes ending on the server as in libsim "
-                "(same outcome, same cycles); p values against greedy and the baselines on the "
-                "same engine; episodes/s: wall time of the row (libsim on %d threads)%s\n",
+                "as the clients see it (its policies deciding on the fullstate's 6-digit "
+                "numbers), exact: as in the libsim row (same outcome, same cycles); p values "
+                "against greedy and the baselines on the same engine; episodes/s: wall time of "
+                "the row (libsim on %d threads)%s\n",
                 attack.preset.c_str(), attack.episodes,
                 static_cast<unsigned long long>(attack.test_set), noise ? "on" : "off",
                 on.binary.c_str(), omp_get_max_threads(),

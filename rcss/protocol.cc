@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "libio/files.h"
 
@@ -323,6 +324,51 @@ void UpdateWorld(const SeenWorld& seen, sim::WorldState* world) {
       p.capacity = s->capacity;
     }
   }
+}
+
+double ServerPrinted(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%g", v);  // what std::ostream << v writes by default
+  return std::strtod(buf, nullptr);
+}
+
+SeenWorld ServerFullState(const sim::WorldState& world) {
+  constexpr double kRad2Deg = 180.0 / sim::kPi;  // the server's Rad2Deg (utility.h)
+  SeenWorld seen;
+  seen.time = world.time;
+  seen.mode = world.mode;
+  seen.has_score = true;
+  seen.score_l = world.score_l;
+  seen.score_r = world.score_r;
+  const auto printed = [](sim::Vec2 v) {
+    return sim::Vec2{ServerPrinted(v.x), ServerPrinted(v.y)};
+  };
+  seen.ball_pos = printed(world.ball.pos);
+  seen.ball_vel = printed(world.ball.vel);
+  for (int i = 0; i < world.num_players; ++i) {
+    const sim::Player& p = world.players[i];
+    SeenPlayer s;
+    s.side = p.side;
+    s.unum = p.unum;
+    s.goalie = p.goalie;
+    s.type = p.type_id;
+    s.pos = printed(p.pos);
+    s.vel = printed(p.vel);
+    s.body_deg = ServerPrinted(p.body * kRad2Deg);
+    s.neck_deg = ServerPrinted(p.neck * kRad2Deg);
+    s.has_stamina = true;
+    s.stamina = ServerPrinted(p.stamina);
+    s.effort = ServerPrinted(p.effort);
+    s.recovery = ServerPrinted(p.recovery);
+    s.capacity = ServerPrinted(p.capacity);
+    seen.players.push_back(s);
+  }
+  return seen;
+}
+
+double TrainerPlacedBody(double body) {
+  const double degrees = std::strtod(ExactNumber(sim::Rad2Deg(body)).c_str(), nullptr);
+  return degrees * (sim::kPi / 180.0);  // the server's Deg2Rad (utility.h)
 }
 
 std::string ExactNumber(double v) {

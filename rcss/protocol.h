@@ -105,6 +105,23 @@ SeenWorld ParseSeeGlobal(const sim::Sexp& message, std::string_view team_l);
 /// Players seen that *world does not hold are left out. Types are not changed.
 void UpdateWorld(const SeenWorld& seen, sim::WorldState* world);
 
+/// A number as the server's fullstate prints it, read back: C++ stream default format, 6
+/// significant digits (12.3456789 -> 12.3457).
+double ServerPrinted(double v);
+
+/// The fullstate the server sends of `world` (its exact state), as ParseFullState would give it:
+/// the time, play mode, score, the ball, and every live player (side, number, goalie, type id,
+/// position, velocity, body and neck in degrees as the server's Rad2Deg has them (x 180/pi),
+/// stamina, effort, recovery, capacity), every number ServerPrinted. The action and card flags
+/// are not written. UpdateWorld(ServerFullState(w), &seen) is the world a client sees.
+SeenWorld ServerFullState(const sim::WorldState& world);
+
+/// The body angle (rad) the server holds after the trainer placed a player with
+/// TrainerMovePlayer(..., Rad2Deg(body), ...): the degrees read back exactly, times the server's
+/// Deg2Rad factor (pi/180), which may differ from `body` in the last bit. (The server bounds
+/// the degrees to [minmoment, maxmoment] = [-180, 180], which a normalised angle is within.)
+double TrainerPlacedBody(double body);
+
 /// The trainer's commands. Every number is written with 17 significant digits, which the server
 /// reads back exactly (sscanf %lf).
 std::string TrainerInit();  // "(init (version 19))"

@@ -182,20 +182,46 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
         std::vector<std::pair<std::string, std::vector<bool>>> baseline_goals;
       };
       Block sim_block, engine_block;
+      // A policy's episodes on the engine, and with agree and a reference engine the reference
+      // run of the same episodes.
+      struct EngineRun {
+        AttackEvalResult on;
+        std::optional<AttackEvalResult> reference;
+      };
       // The engine's episodes of a policy (none once stopped or without an engine).
       auto on_engine = [&](const Candidate& c,
-                           const std::string& name) -> std::optional<AttackEvalResult> {
+                           const std::string& name) -> std::optional<EngineRun> {
         if (engine == nullptr || engine->Stopped()) return std::nullopt;
         const std::string label = task + " " + name;
-        return EvaluateAttackWith(style_env, FactoryOf(style_env, c), e, engine->engine,
-                                  [&](int i) {
-                                    if (engine->progress)
-                                      engine->progress(label, i + 1, e.episodes);
-                                    return !engine->Stopped();
-                                  });
+        EngineRun run;
+        run.on =
+            EvaluateAttackWith(style_env, FactoryOf(style_env, c), e, engine->engine, [&](int i) {
+              if (engine->progress) engine->progress(label, i + 1, e.episodes);
+              return !engine->Stopped();
+            });
+        if (engine->agree && engine->reference != nullptr) {
+          AttackEvalSettings played = e;  // the episodes the engine played (all, unless stopped)
+          played.episodes = static_cast<int>(run.on.episodes.size());
+          run.reference =
+              EvaluateAttackWith(style_env, FactoryOf(style_env, c), played, engine->reference);
+        }
+        return run;
+      };
+      // The episodes of `r` ending as in `other` (same outcome and cycle count), and of the others
+      // those whose `other` run separated coincident objects at random.
+      auto count_agree = [](const AttackEvalResult& r, const AttackEvalResult& other, int* agree,
+                            int* random) {
+        *agree = *random = 0;
+        for (size_t i = 0; i < r.episodes.size(); ++i) {
+          const AttackEpisodeRecord& o = other.episodes[i];
+          const bool same = r.episodes[i].outcome == o.outcome && r.episodes[i].cycles == o.cycles;
+          *agree += same;
+          *random += !same && o.random_separation;
+        }
       };
       auto add_row = [&](const Candidate& c, const AttackEvalResult& r, const std::string& name,
-                         Block* block = nullptr, const AttackEvalResult* sim_result = nullptr) {
+                         Block* block = nullptr, const AttackEvalResult* sim_result = nullptr,
+                         const AttackEvalResult* reference = nullptr) {
         if (block == nullptr) block = &sim_block;
         std::vector<bool>& greedy_goals = block->greedy_goals;
         auto& baseline_goals = block->baseline_goals;
@@ -207,15 +233,13 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
         if (engine != nullptr) row.engine = sim_result ? engine->name : "libsim";
         if (sim_result != nullptr && engine->agree) {
           int agree = 0, random = 0;
-          for (size_t i = 0; i < r.episodes.size(); ++i) {
-            const AttackEpisodeRecord& sim_episode = sim_result->episodes[i];
-            const bool same = r.episodes[i].outcome == sim_episode.outcome &&
-                              r.episodes[i].cycles == sim_episode.cycles;
-            agree += same;
-            random += !same && sim_episode.random_separation;
-          }
+          count_agree(r, reference != nullptr ? *reference : *sim_result, &agree, &random);
           row.agree = agree;
           row.random = random;
+          if (reference != nullptr) {
+            count_agree(r, *sim_result, &agree, &random);
+            row.agree_exact = agree;
+          }
         }
         row.summary = r.summary;
         row.lost = r.lost;
@@ -255,9 +279,11 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
       };
       // A policy's libsim row, then its engine row.
       auto add_rows = [&](const Candidate& c, const AttackEvalResult& r,
-                          const std::optional<AttackEvalResult>& on, const std::string& name) {
+                          const std::optional<EngineRun>& on, const std::string& name) {
         add_row(c, r, name);
-        if (on) add_row(c, *on, name, &engine_block, &r);
+        if (on) {
+          add_row(c, on->on, name, &engine_block, &r, on->reference ? &*on->reference : nullptr);
+        }
       };
       for (const Candidate& c : candidates) {
         const AttackEvalResult r = EvaluateAttack(style_env, FactoryOf(style_env, c), e);
@@ -267,7 +293,7 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& s,
       struct LearnerResult {
         const Candidate* c;
         AttackEvalResult sim;
-        std::optional<AttackEvalResult> on;
+        std::optional<EngineRun> on;
       };
       std::vector<LearnerResult> learner_results;
       for (const Candidate& c : learners) {
@@ -331,6 +357,11 @@ report::Row ResultRow(const AttackBenchRow& r) {
       row.Int("random", r.random.value_or(0), {"random", 6});
     } else {
       row.Shown("-", {"agree", 6}).Shown("-", {"random", 6});
+    }
+    if (r.agree_exact) {
+      row.Int("agree_exact", *r.agree_exact, {"exact", 6});
+    } else {
+      row.Shown("-", {"exact", 6});
     }
   }
   row.Int("successes", r.summary.successes)

@@ -89,9 +89,12 @@ struct AttackBenchRow {
   double seconds = 0.0;       // wall time of the evaluation [timing]
   std::string engine;         // "" (libsim only), else "libsim" or the AttackEngineBench's name
   std::optional<int> agree;   // engine rows with AttackEngineBench::agree: episodes ending as in
-                              // libsim (same outcome and cycle count)
+                              // libsim (same outcome and cycle count), libsim being the
+                              // AttackEngineBench's reference run where it has one
   std::optional<int> random;  // and of the others, those whose libsim run separated coincident
                               // objects at a random angle (the server draws its own angle)
+  std::optional<int> agree_exact;  // with a reference run: the episodes ending as in the
+                                   // libsim row (its policies seeing the exact state)
 };
 
 /// Runs the benchmark; `notes` receives one line per skipped policy or written log.
@@ -104,9 +107,9 @@ std::vector<AttackBenchRow> RunAttackBenchmark(const AttackBenchSettings& settin
 /// "seconds"} (exact values; p_mcnemar null for greedy, the baseline fields null for the baselines,
 /// paper_rate null without a figure); table columns task, policy, n, scored (%), 95% CI (%),
 /// cycles, p McNemar, p vs best (the best baseline), paper, lost, out, time, passes (defenders
-/// after task). Rows with an engine add "engine" after "policy" (table column engine) and
-/// "agree" and "random" after "n" (table columns agree and random, "-" where absent), and
-/// "episodes_per_s" at the end.
+/// after task). Rows with an engine add "engine" after "policy" (table column engine),
+/// "agree", "random" and "agree_exact" after "n" (table columns agree, random and exact, "-"
+/// where absent; JSON null), and "episodes_per_s" at the end.
 report::Row ResultRow(const AttackBenchRow& row);
 
 }  // namespace stormer::tactics

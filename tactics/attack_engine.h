@@ -36,6 +36,10 @@ struct AttackEngineBench {
   // The physics is noise-free: count the episodes that end on the engine as in libsim (same
   // outcome and cycle count).
   bool agree = false;
+  // With agree: the libsim run the engine's episodes are checked against, played one at a time
+  // from the same starts (e.g. libsim as the server's clients see it, deciding on the numbers
+  // the server prints: rcss/transfer/attack_transfer.h). Null: the libsim row's own episodes.
+  AttackEngine* reference = nullptr;
   // After each engine episode: the row ("2v1 greedy"), episodes done, episodes of the row.
   std::function<void(const std::string& row, int done, int total)> progress;
   // When set, the engine rows stop after the current episode (partial rows).

@@ -57,6 +57,22 @@ sim::StepEvents ServerAttackEngine::Step(sim::WorldState* world,
   return ServerAttackEvents(before, seen.fullstate.at(0), seen.heard);
 }
 
+void LibsimViewAttackEngine::Begin(const sim::WorldState& start) {
+  exact_ = start;
+  for (int i = 0; i < exact_.num_players; ++i) {
+    sim::Player& p = exact_.players[i];
+    p.body = p.body_pending = TrainerPlacedBody(p.body);
+  }
+}
+
+sim::StepEvents LibsimViewAttackEngine::Step(sim::WorldState* world,
+                                             std::span<const sim::Command> commands) {
+  const sim::StepEvents events = sim::Step(params_, &exact_, commands);
+  UpdateWorld(ServerFullState(exact_), world);
+  world->cycle = exact_.cycle;
+  return events;
+}
+
 ServerAttackBenchReport RunAttackBenchmarkOnServer(tactics::AttackBenchSettings settings,
                                                    const ServerBenchSettings& server,
                                                    std::vector<std::string>* notes) {
@@ -81,9 +97,11 @@ ServerAttackBenchReport RunAttackBenchmarkOnServer(tactics::AttackBenchSettings 
     session.Idle();  // the libsim rows come first: the server runs on meanwhile
 
     ServerAttackEngine engine(&session);
+    LibsimViewAttackEngine reference(session.params());
     tactics::AttackEngineBench bench;
     bench.engine = &engine;
     bench.agree = !server.noise;
+    if (bench.agree) bench.reference = &reference;
     bench.progress = server.progress;
     bench.stop = server.stop;
     tactics::AttackBenchSettings one = settings;

@@ -47,6 +47,26 @@ class ServerAttackEngine : public tactics::AttackEngine {
   int server_time_ = 0;  // the server's time at the last cycle seen
 };
 
+/// libsim as the server's clients see it, the reference the server's noise-free episodes are
+/// checked against: libsim's exact physics inside (sim::Step, noise and referee as the
+/// parameters have them), the start placed as the trainer places it (bodies TrainerPlacedBody),
+/// and after each step the world shown is the fullstate's (ServerFullState, read with
+/// UpdateWorld as ServerAttackEngine reads the server's), so that the policies decide on the
+/// same 6-digit numbers as on the server. Against libsim's own run (the policies seeing the
+/// exact state) an episode can differ where a decision sits on a near-tie.
+class LibsimViewAttackEngine : public tactics::AttackEngine {
+ public:
+  explicit LibsimViewAttackEngine(const sim::Params& params) : params_(params) {}
+  void Begin(const sim::WorldState& start) override;
+  sim::StepEvents Step(sim::WorldState* world, std::span<const sim::Command> commands) override;
+  /// The exact world (after the last step).
+  const sim::WorldState& exact() const { return exact_; }
+
+ private:
+  sim::Params params_;
+  sim::WorldState exact_;
+};
+
 /// What an attack benchmark on the server found.
 struct ServerAttackBenchReport {
   std::vector<tactics::AttackBenchRow> rows;

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -233,6 +234,75 @@ TEST(RcssProtocol, FullStateAndSeeGlobalAgreeAndFlagsAreRead) {
     }
   }
   EXPECT_GE(compared, 3);
+}
+
+TEST(RcssProtocol, ServerPrintedHasTheStreamsSixSignificantDigits) {
+  EXPECT_EQ(ServerPrinted(12.3456789), 12.3457);
+  EXPECT_EQ(ServerPrinted(-0.000123456789), -0.000123457);
+  EXPECT_EQ(ServerPrinted(130555.4), 130555.0);
+  EXPECT_EQ(ServerPrinted(1234567.0), 1.23457e6);
+  EXPECT_EQ(ServerPrinted(0.5), 0.5);
+}
+
+// A client's world written back as the server would send it gives the server's own numbers:
+// every recorded fullstate, read into a world (UpdateWorld), is ServerFullState of that world.
+TEST(RcssProtocol, ServerFullStateOfTheSeenWorldIsTheRecordedFullstate) {
+  const std::vector<Recorded> all = Fixture();
+  std::vector<std::string> unknown;
+  const sim::Params params = FixtureParams(all, &unknown);
+  int compared = 0;
+  for (const std::string& m : Messages(all, "l1", "fullstate")) {
+    SCOPED_TRACE(m);
+    const SeenWorld recorded = ParseFullState(ParseMessage(m));
+    if (recorded.players.size() != 3) continue;  // before every player had connected
+    sim::WorldState world = sim::MakeWorld(params, 1);
+    world.AddPlayer(params, sim::Side::kLeft, 1, {});
+    world.AddPlayer(params, sim::Side::kLeft, 2, {});
+    const int goalie = world.AddPlayer(params, sim::Side::kRight, 1, {});
+    world.players[goalie].goalie = true;
+    UpdateWorld(recorded, &world);
+    const SeenWorld w = ServerFullState(world);
+    EXPECT_EQ(w.time, recorded.time);
+    EXPECT_EQ(w.mode, recorded.mode);
+    EXPECT_EQ(w.score_l, recorded.score_l);
+    EXPECT_EQ(w.ball_pos.x, recorded.ball_pos.x);
+    EXPECT_EQ(w.ball_pos.y, recorded.ball_pos.y);
+    EXPECT_EQ(w.ball_vel.x, recorded.ball_vel.x);
+    EXPECT_EQ(w.ball_vel.y, recorded.ball_vel.y);
+    ASSERT_EQ(w.players.size(), recorded.players.size());
+    for (size_t i = 0; i < w.players.size(); ++i) {
+      const SeenPlayer& p = w.players[i];
+      const SeenPlayer& r = recorded.players[i];
+      EXPECT_EQ(p.side, r.side);
+      EXPECT_EQ(p.unum, r.unum);
+      EXPECT_EQ(p.goalie, r.goalie);
+      EXPECT_EQ(p.pos.x, r.pos.x) << i;
+      EXPECT_EQ(p.pos.y, r.pos.y) << i;
+      EXPECT_EQ(p.vel.x, r.vel.x) << i;
+      EXPECT_EQ(p.vel.y, r.vel.y) << i;
+      EXPECT_EQ(p.body_deg, r.body_deg) << i;
+      EXPECT_EQ(p.neck_deg, r.neck_deg) << i;
+      EXPECT_EQ(p.stamina, r.stamina) << i;
+      EXPECT_EQ(p.effort, r.effort) << i;
+      EXPECT_EQ(p.recovery, r.recovery) << i;
+      EXPECT_EQ(p.capacity, r.capacity) << i;
+    }
+    ++compared;
+  }
+  EXPECT_GE(compared, 4);
+}
+
+// The trainer places a body angle in degrees, which the server turns back into radians with
+// its own factor: the angle it holds is within a bit of the one sent, and not always equal.
+TEST(RcssProtocol, TheTrainerPlacedBodyIsTheServersConversionOfTheDegreesSent) {
+  int differ = 0;
+  for (int i = -1000; i <= 1000; ++i) {
+    const double body = sim::kPi * i / 1000.0;
+    const double placed = TrainerPlacedBody(body);
+    EXPECT_LE(std::fabs(placed - body), 4.0 * std::numeric_limits<double>::epsilon());
+    differ += placed != body;
+  }
+  EXPECT_GT(differ, 0);
 }
 
 // The whole path on the server's own numbers: the fullstate of cycle 1 as a libsim world,
