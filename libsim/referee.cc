@@ -120,11 +120,40 @@ void PlaceBall(WorldState* s, Vec2 pos) {
 
 // A drop ball: the ball placed (clamped onto the pitch), everybody cleared from it, and play on
 // at once (the server's awardDropBall changes to drop_ball and straight on to play_on).
+// Every live player outside the pitch and its margin (|x| <= 57.5, |y| <= 39, edges inside)
+// goes to the nearest edge of that area, its velocity kept: rcssserver's
+// Stadium::placePlayersInField (RArea::nearestEdge: the nearer of the goal-line-parallel and
+// the touch-line-parallel edges, the other coordinate clamped; on a tie the touch-line one).
+void PlacePlayersInField(WorldState* s) {
+  for (int i = 0; i < s->num_players; ++i) {
+    Vec2& q = s->players[i].pos;
+    if (q.x >= -kMaxX && q.x <= kMaxX && q.y >= -kMaxY && q.y <= kMaxY) continue;
+    const double dx = std::fmin(std::fabs(q.x + kMaxX), std::fabs(q.x - kMaxX));
+    const double dy = std::fmin(std::fabs(q.y + kMaxY), std::fabs(q.y - kMaxY));
+    if (dx < dy) {
+      q.x = std::fabs(q.x + kMaxX) < std::fabs(q.x - kMaxX) ? -kMaxX : kMaxX;
+      q.y = std::fmin(std::fmax(q.y, -kMaxY), kMaxY);
+    } else {
+      q.x = std::fmin(std::fmax(q.x, -kMaxX), kMaxX);
+      q.y = std::fabs(q.y + kMaxY) < std::fabs(q.y - kMaxY) ? -kMaxY : kMaxY;
+    }
+  }
+}
+
+// The modes the server's free-kick referee leaves to others (the catch referee's, the free-kick
+// faults, the penalty shoot-out): it neither places the players in the field nor clears them.
+bool FreeKickRefereeSkips(PlayMode m) {
+  return IsRestart(m, PlayMode::kCatchFaultL) || IsRestart(m, PlayMode::kBackPassL) ||
+         IsRestart(m, PlayMode::kFreeKickFaultL) ||
+         (m >= PlayMode::kPenaltySetupL && m <= PlayMode::kPenaltyScoreR);
+}
+
 void DropBall(const Params& p, WorldState* s, Vec2 pos) {
   pos.x = std::fmax(-kPitchHalfLength, std::fmin(kPitchHalfLength, pos.x));
   pos.y = std::fmax(-kPitchHalfWidth, std::fmin(kPitchHalfWidth, pos.y));
   PlaceBall(s, pos);
   ChangeMode(p, s, PlayMode::kDropBall);
+  PlacePlayersInField(s);
   ChangeMode(p, s, PlayMode::kPlayOn);
 }
 
@@ -288,6 +317,9 @@ void BallStuckReferee(const Params& p, WorldState* s) {
 
 void FreeKickReferee(const Params& p, WorldState* s) {
   const PlayMode m = s->mode;
+  if (FreeKickRefereeSkips(m)) return;
+  // every cycle, play on included, before the restart's clearing (goal kicks: after theirs)
+  if (!IsRestart(m, PlayMode::kGoalKickL)) PlacePlayersInField(s);
   if (m == PlayMode::kPlayOn) return;
   if (m == PlayMode::kAfterGoalL || m == PlayMode::kAfterGoalR) {
     ClearPlayersFromBall(p, s, m == PlayMode::kAfterGoalL ? Side::kLeft : Side::kRight,
@@ -309,6 +341,7 @@ void FreeKickReferee(const Params& p, WorldState* s) {
   if (IsRestart(m, PlayMode::kGoalKickL)) {
     const Side taker = SideOf(m, PlayMode::kGoalKickL);
     GoalKickClearing(s, taker);
+    PlacePlayersInField(s);
     const Vec2 b = s->ball.pos;
     if (!InPenaltyArea(Side::kLeft, b, p.ball_size) &&
         !InPenaltyArea(Side::kRight, b, p.ball_size)) {

@@ -720,6 +720,48 @@ TEST(RefereeTest, RefereeOffNothingHappensTheBallJustRollsOut) {
   EXPECT_EQ(s.players[0].pos, (Vec2{45.0, 0.0}));
 }
 
+// rcssserver's free-kick referee places the players in the field every cycle of play_on (and of
+// most restarts): a player beyond the pitch and its margin (|x| <= 57.5, |y| <= 39) goes to the
+// nearest edge of that area, its velocity kept (Stadium::placePlayersInField). Found on the
+// server: a supporting attacker running along y = -39.55 was shown at y = -39.
+TEST(RefereeTest, PlayersBeyondTheMarginArePlacedOnItsNearestEdgeEveryCycle) {
+  const Params p = Quiet();
+  WorldState s = World(p, {0.0, 0.0});
+  s.AddPlayer(p, Side::kLeft, 1, {20.0, -38.8});
+  s.AddPlayer(p, Side::kLeft, 2, {57.4, 38.9});
+  s.AddPlayer(p, Side::kRight, 1, {-57.4, 0.0});
+  s.AddPlayer(p, Side::kRight, 2, {10.0, 38.5});
+  s.players[0].vel = {0.1, -0.5};
+  s.players[1].vel = {0.3, 0.2};
+  s.players[2].vel = {-0.5, 0.0};
+  s.players[3].vel = {0.0, 0.5};  // ends exactly on the edge: inside
+  const double decay = s.players[0].type.player_decay;
+  StepRef(p, &s);
+  EXPECT_EQ(N(s.mode), N(PlayMode::kPlayOn));
+  ExpectVec(s.players[0].pos, 20.1, -39.0);
+  EXPECT_EQ(s.players[0].pos.y, -39.0);
+  ExpectVec(s.players[0].vel, 0.1 * decay, -0.5 * decay);
+  ExpectVec(s.players[1].pos, 57.5, 39.0);  // past the corner: the nearer edge is y = 39
+  ExpectVec(s.players[2].pos, -57.5, 0.0);
+  ExpectVec(s.players[2].vel, -0.5 * decay, 0.0);
+  EXPECT_EQ(s.players[3].pos, (Vec2{10.0, 39.0}));
+  ExpectVec(s.players[3].vel, 0.0, 0.5 * decay);
+
+  // not with the referee off, nor in the catch referee's modes
+  const StepOptions off{.noise = false, .referee = false};
+  WorldState t = World(p, {0.0, 0.0});
+  t.AddPlayer(p, Side::kLeft, 1, {20.0, -38.8});
+  t.players[0].vel = {0.0, -0.5};
+  Step(p, &t, {}, off);
+  ExpectVec(t.players[0].pos, 20.0, -39.3);
+  WorldState u = World(p, {-45.0, 0.0});
+  u.mode = PlayMode::kCatchFaultL;
+  u.AddPlayer(p, Side::kLeft, 1, {20.0, -38.8});
+  u.players[0].vel = {0.0, -0.5};
+  StepRef(p, &u);
+  ExpectVec(u.players[0].pos, 20.0, -39.3);
+}
+
 TEST(RefereeTest, StepWithoutRefereeNeverChangesModeOrScoreInARestart) {
   const Params p = Quiet();
   const StepOptions off{.noise = false, .referee = false};
