@@ -294,9 +294,23 @@ inline void CheckOverlaps(const WorldBatch::Impl& b, const Params& p, const Bank
   }
 }
 
-// The referees of a play_on cycle (ball stuck, touch) for worlds where they only remember: a
-// drop ball or a ball over a line fails the world.
-inline void RefereeMemory(int ns, const Params& p, const Bank& c, Bank& x, int64_t* fail) {
+// The referees of a play_on cycle (ball stuck, touch, the free-kick referee's placing of the
+// players in the field) for worlds where they only remember: a drop ball, a ball over a line or
+// a player beyond the pitch and its margin fails the world.
+inline void RefereeMemory(const WorldBatch::Impl& b, const Params& p, const Bank& c, Bank& x,
+                          int64_t* fail) {
+  const int ns = b.ns;
+  const double max_x = kPitchHalfLength + kPitchMargin;
+  const double max_y = kPitchHalfWidth + kPitchMargin;
+  for (int k = 0; k < b.np; ++k) {
+    const size_t o = b.J(k, 0);
+    for (int w = 0; w < ns; w += L) {
+      const D px = LdD(x.px.data() + o + w);
+      const D py = LdD(x.py.data() + o + w);
+      const M in_field = (Abs(px) <= max_x) & (Abs(py) <= max_y);
+      St(fail + w, LdM(fail + w) | ~in_field);
+    }
+  }
   const double area2 = p.ball_stuck_area * p.ball_stuck_area;
   const double line_x = kPitchHalfLength + p.ball_size;
   const double line_y = kPitchHalfWidth + p.ball_size;
@@ -427,7 +441,7 @@ void LanePhases(const Params& p, const StepOptions& opt, WorldBatch::Impl& b, co
   }
   CheckOverlaps(b, p, x, b.fail.data());
   if (opt.referee) {
-    RefereeMemory(b.ns, p, c, x, b.fail.data());
+    RefereeMemory(b, p, c, x, b.fail.data());
   } else {
     for (int w = 0; w < b.ns; ++w) {
       x.prev_x[w] = c.prev_x[w];

@@ -148,7 +148,8 @@ bool FreeKickRefereeSkips(PlayMode m) {
          (m >= PlayMode::kPenaltySetupL && m <= PlayMode::kPenaltyScoreR);
 }
 
-void DropBall(const Params& p, WorldState* s, Vec2 pos) {
+void DropBall(const Params& p, WorldState* s, Vec2 pos, StepEvents* ev) {
+  ev->drop_ball = true;
   pos.x = std::fmax(-kPitchHalfLength, std::fmin(kPitchHalfLength, pos.x));
   pos.y = std::fmax(-kPitchHalfWidth, std::fmin(kPitchHalfWidth, pos.y));
   PlaceBall(s, pos);
@@ -265,7 +266,7 @@ void TouchReferee(const Params& p, WorldState* s, StepEvents* ev) {
     const Vec2 spot{std::fmax(-kPitchHalfLength, std::fmin(kPitchHalfLength, now.x)),
                     now.y < 0.0 ? -kPitchHalfWidth : kPitchHalfWidth};
     if (toucher < 0) {
-      DropBall(p, s, spot);
+      DropBall(p, s, spot, ev);
     } else {
       PlaceBall(s, spot);
       ChangeMode(p, s, Sided(PlayMode::kKickInL, Other(s->players[toucher].side)));
@@ -298,7 +299,7 @@ void GoalKickClearing(WorldState* s, Side taker) {
   }
 }
 
-void BallStuckReferee(const Params& p, WorldState* s) {
+void BallStuckReferee(const Params& p, WorldState* s, StepEvents* ev) {
   if (s->mode != PlayMode::kPlayOn) {
     s->referee.stuck_cycles = 0;
     s->referee.stuck_ref = s->ball.pos;
@@ -311,11 +312,11 @@ void BallStuckReferee(const Params& p, WorldState* s) {
   }
   if (++s->referee.stuck_cycles >= p.drop_ball_time) {
     s->referee.stuck_cycles = 0;
-    DropBall(p, s, s->ball.pos);
+    DropBall(p, s, s->ball.pos, ev);
   }
 }
 
-void FreeKickReferee(const Params& p, WorldState* s) {
+void FreeKickReferee(const Params& p, WorldState* s, StepEvents* ev) {
   const PlayMode m = s->mode;
   if (FreeKickRefereeSkips(m)) return;
   // every cycle, play on included, before the restart's clearing (goal kicks: after theirs)
@@ -334,7 +335,7 @@ void FreeKickReferee(const Params& p, WorldState* s) {
     if (s->ball.vel.x != 0.0 || s->ball.vel.y != 0.0) {
       ChangeMode(p, s, PlayMode::kPlayOn);
     } else if (++s->referee.restart_cycles >= p.drop_ball_time) {
-      DropBall(p, s, s->ball.pos);
+      DropBall(p, s, s->ball.pos, ev);
     }
     return;
   }
@@ -347,7 +348,7 @@ void FreeKickReferee(const Params& p, WorldState* s) {
         !InPenaltyArea(Side::kRight, b, p.ball_size)) {
       ChangeMode(p, s, PlayMode::kPlayOn);
     } else if (++s->referee.restart_cycles >= p.drop_ball_time) {
-      DropBall(p, s, s->ball.pos);
+      DropBall(p, s, s->ball.pos, ev);
     }
   }
 }
@@ -375,8 +376,8 @@ void RefereeOnCatch(const Params& p, WorldState* s, int goalie) {
 }
 
 void RunReferees(const Params& p, WorldState* s, StepEvents* ev) {
-  BallStuckReferee(p, s);
-  FreeKickReferee(p, s);
+  BallStuckReferee(p, s, ev);
+  FreeKickReferee(p, s, ev);
   TouchReferee(p, s, ev);
   s->referee.prev_ball_pos = s->ball.pos;
 }

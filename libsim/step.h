@@ -38,6 +38,10 @@ struct StepEvents {
                           // goal (the referee's restart follows; a drop ball when nobody
                           // touched it, which leaves the mode play_on)
   bool mode_changed = false;
+  // The referee dropped the ball (it stayed within ball_stuck_area for drop_ball_time cycles, a
+  // restart was not taken in time, or it went out with no last toucher): placed, every player
+  // cleared from it, play_on again in the same cycle (so mode_changed stays false).
+  bool drop_ball = false;
   // Pairs whose centres coincided after motion and were separated at a random angle (§9): the
   // server draws that angle from its own generator, noise or not, so no other run can follow.
   int random_separations = 0;

@@ -385,7 +385,7 @@ const char* AttackOutcomeName(AttackOutcome o) {
 AttackOutcome ClassifyCycle(const sim::Params& params, const AttackSettings& s,
                             const sim::WorldState& w, const sim::StepEvents& events) {
   if (events.goal_l) return AttackOutcome::kGoal;
-  if (events.goal_r || events.ball_out || w.mode != sim::PlayMode::kPlayOn) {
+  if (events.goal_r || events.ball_out || events.drop_ball || w.mode != sim::PlayMode::kPlayOn) {
     return AttackOutcome::kOut;
   }
   for (int d = s.num_attackers; d < w.num_players; ++d) {

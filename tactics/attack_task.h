@@ -182,7 +182,9 @@ enum class AttackOutcome : uint8_t {
   kRunning = 0,
   kGoal = 1,     // scored
   kLost = 2,     // a defender got the ball
-  kOut = 3,      // play stopped otherwise (ball out of the pitch)
+  kOut = 3,      // play stopped otherwise: the ball out of the pitch, or the referee dropped it
+                 // (stuck within ball_stuck_area for drop_ball_time cycles: it clears every
+                 // player 9.15 m from the ball, a restart no policy sees coming)
   kTimeout = 4,  // max_cycles elapsed
 };
 const char* AttackOutcomeName(AttackOutcome outcome);

@@ -21,13 +21,16 @@ sim::StepEvents ServerAttackEvents(sim::PlayMode before, const SeenWorld& seen,
   ev.goal_r = m == PlayMode::kAfterGoalR || said("goal_r");
   ev.ball_out = m == PlayMode::kKickInL || m == PlayMode::kKickInR || m == PlayMode::kCornerKickL ||
                 m == PlayMode::kCornerKickR || m == PlayMode::kGoalKickL ||
-                m == PlayMode::kGoalKickR || said("drop_ball");
+                m == PlayMode::kGoalKickR;
+  // the referee's drop ball leaves play_on again at once: only its message shows it (libsim
+  // flags a ball out with no last toucher as both)
+  ev.drop_ball = said("drop_ball");
   ev.mode_changed = m != PlayMode::kUnknown && m != before;
   return ev;
 }
 
 void ServerAttackEngine::Begin(const sim::WorldState& start) {
-  server_time_ = session_->AwaitCycle().time;  // the think phase the start is placed in
+  session_->AwaitCycle();
   if (start.num_players != session_->num_players()) {
     throw std::logic_error("server attack: " + std::to_string(start.num_players) +
                            " players in the start, " + std::to_string(session_->num_players()) +
@@ -37,6 +40,14 @@ void ServerAttackEngine::Begin(const sim::WorldState& start) {
   for (int i = 0; i < start.num_players; ++i) {
     StepAside(session_, start.players[i].side, start.players[i].unum, i);
   }
+  // rcssserver's ball-stuck referee remembers where the ball was cycles ago, across trainer
+  // moves, and counts the cycles it stays within ball_stuck_area of there: one cycle of a
+  // restart mode with the ball resting on its start spot resets it to that spot and 0 cycles,
+  // as libsim's start has it (referee.stuck_ref).
+  session_->Trainer(TrainerChangeMode(kResetMode));
+  session_->Trainer(TrainerMoveBall(start.ball.pos, {0.0, 0.0}));
+  session_->Done();
+  server_time_ = session_->AwaitCycle().time;  // the think phase the start is placed in
   session_->Trainer(TrainerChangeMode(sim::PlayMode::kPlayOn));
   session_->Trainer(TrainerMoveBall(start.ball.pos, start.ball.vel));
   for (int i = 0; i < start.num_players; ++i) PlacePlayer(session_, start.players[i]);

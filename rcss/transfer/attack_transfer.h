@@ -7,8 +7,10 @@
 // world's: the attackers l1..lN, then the defenders r1..rM), the server's referee on (goals,
 // outs: the rules libsim's referee reproduces):
 //   Begin: in the current think phase the trainer moves every player aside (the server resolves
-//     collisions at each move), sets play_on, places the ball and each player as the start has
-//     them (positions, velocities, bodies) and sends (recover);
+//     collisions at each move), sets free_kick_l with the ball resting on its start spot and
+//     lets one cycle pass (its ball-stuck referee then counts from the start, as libsim's);
+//     in the next it sets play_on, places the ball and each player as the start has them
+//     (positions, velocities, bodies) and sends (recover);
 //   Step: each client sends its player's command (the attackers' from their policies and moves,
 //     the defenders' from the task's defender policy, all decided on the world as the server
 //     showed it), (done); the server steps; the world after is read from l1's fullstate, the
@@ -37,6 +39,8 @@ sim::StepEvents ServerAttackEvents(sim::PlayMode before, const SeenWorld& seen,
 /// one player per player of the episodes' worlds, in their order.
 class ServerAttackEngine : public tactics::AttackEngine {
  public:
+  /// The mode of Begin's first cycle (the ball-stuck referee's reset).
+  static constexpr sim::PlayMode kResetMode = sim::PlayMode::kFreeKickL;
   explicit ServerAttackEngine(Session* session) : session_(session) {}
   void Begin(const sim::WorldState& start) override;
   sim::StepEvents Step(sim::WorldState* world, std::span<const sim::Command> commands) override;

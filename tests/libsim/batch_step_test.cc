@@ -47,6 +47,7 @@ void ExpectSameEvents(const StepEvents& a, const StepEvents& b, const std::strin
   EXPECT_EQ(a.goal_r, b.goal_r) << where;
   EXPECT_EQ(a.ball_out, b.ball_out) << where;
   EXPECT_EQ(a.mode_changed, b.mode_changed) << where;
+  EXPECT_EQ(a.drop_ball, b.drop_ball) << where;
 }
 
 bool SameCounts(const WorldState& a, const WorldState& b) {
@@ -623,6 +624,43 @@ TEST(BatchStepTest, SameAsStepOnExactBoundaries) {
     }
     for (const StepOptions& opt : kOptionSets) ExpectOneStepAgrees(p, opt, ws, cs, "boundary");
   }
+}
+
+// Players running over the pitch's margin (the referee places them on its edge; the fast path
+// must leave those worlds to Step), ending exactly on it, or staying just inside.
+TEST(BatchStepTest, SameAsStepForPlayersRunningOverTheMargin) {
+  const Params p;
+  const double max_x = kPitchHalfLength + kPitchMargin;
+  const double max_y = kPitchHalfWidth + kPitchMargin;
+  std::vector<WorldState> worlds;
+  std::vector<Command> commands;
+  int over = 0;  // worlds whose player ends beyond the margin without the referee
+  for (const Vec2 edge :
+       {Vec2{0.0, -1.0}, Vec2{0.0, 1.0}, Vec2{1.0, 0.0}, Vec2{-1.0, 0.0}, Vec2{1.0, 1.0}}) {
+    for (double inside : {0.05, 0.4, 1.0}) {
+      WorldState s = MakeWorld(p, 9);
+      s.ball.pos = {0.0, 0.0};
+      const Vec2 at = {edge.x == 0.0 ? 20.0 : edge.x * (max_x - inside),
+                       edge.y == 0.0 ? -5.0 : edge.y * (max_y - inside)};
+      s.AddPlayer(p, Side::kLeft, 1, at, std::atan2(edge.y, edge.x));
+      s.players[0].vel = {0.5 * edge.x, 0.5 * edge.y};
+      over += inside < 0.5;
+      worlds.push_back(s);
+      commands.push_back(Command::Dash(100.0));
+    }
+  }
+  {
+    WorldState s = MakeWorld(p, 10);  // exactly on the edge, at rest
+    s.AddPlayer(p, Side::kRight, 1, {10.0, max_y});
+    worlds.push_back(s);
+    commands.push_back(Command::None());
+  }
+  ASSERT_GT(over, 0);
+  for (const StepOptions& opt : kOptionSets)
+    ExpectOneStepAgrees(p, opt, worlds, commands, "margin");
+  WorldState s = worlds[0];  // the first runs over y = -39: placed on it
+  Step(p, &s, std::span<const Command>(commands.data(), 1), {.noise = false, .referee = true});
+  EXPECT_EQ(s.players[0].pos.y, -max_y);
 }
 
 }  // namespace

@@ -325,7 +325,9 @@ TEST(RefereeTest, TouchLineWithoutToucherIsDropBallAtTheClampedSpot) {
   WorldState s = World(p, {0.0, 33.9}, {0.0, 0.5});
   const int l = s.AddPlayer(p, Side::kLeft, 1, {0.0, 30.0});
   const int r = s.AddPlayer(p, Side::kRight, 1, {3.0, 33.0});
-  StepRef(p, &s);
+  const StepEvents ev = StepRef(p, &s);
+  EXPECT_TRUE(ev.ball_out);
+  EXPECT_TRUE(ev.drop_ball);
   EXPECT_TRUE(s.mode == PlayMode::kDropBall || s.mode == PlayMode::kPlayOn) << N(s.mode);
   EXPECT_EQ(s.ball.pos, (Vec2{0.0, 34.0}));
   EXPECT_EQ(s.ball.vel, (Vec2{}));
@@ -396,7 +398,7 @@ TEST(RefereeTest, RestartNotTakenWithinDropBallTimeBecomesDropBall) {
   }
   EXPECT_EQ(s.players[own].pos, (Vec2{12.0, 30.0}));  // the taking team is never cleared
   EXPECT_NEAR(Dist(s.players[opp].pos, s.ball.pos), kClear + 1e-5, 1e-9);
-  StepRef(p, &s);  // cycle drop_ball_time
+  EXPECT_TRUE(StepRef(p, &s).drop_ball);  // cycle drop_ball_time
   EXPECT_NE(N(s.mode), N(PlayMode::kKickInL));
   EXPECT_EQ(s.ball.pos, (Vec2{10.0, 34.0}));
   EXPECT_EQ(s.ball.vel, (Vec2{}));
@@ -411,11 +413,16 @@ TEST(RefereeTest, BallStuckForDropBallTimeGivesDropBall) {
   WorldState s = World(p, {10.0, 10.0});
   const int near = s.AddPlayer(p, Side::kLeft, 1, {12.0, 10.0});
   for (int k = 1; k < p.drop_ball_time; ++k) {
-    StepRef(p, &s);
+    ASSERT_FALSE(StepRef(p, &s).drop_ball) << k;
     ASSERT_EQ(N(s.mode), N(PlayMode::kPlayOn)) << k;
     ASSERT_EQ(s.players[near].pos, (Vec2{12.0, 10.0})) << k;
   }
-  StepRef(p, &s);  // the 100th stuck play_on cycle: drop ball at the ball, players moved away
+  // the 100th stuck play_on cycle: drop ball at the ball, players moved away, which only the
+  // event shows (the mode is play_on again)
+  const StepEvents ev = StepRef(p, &s);
+  EXPECT_TRUE(ev.drop_ball);
+  EXPECT_FALSE(ev.mode_changed);
+  EXPECT_FALSE(ev.ball_out);
   ExpectVec(s.players[near].pos, 10.0 + kClear + 1e-5, 10.0, 1e-9);
   EXPECT_EQ(s.ball.pos, (Vec2{10.0, 10.0}));
   EXPECT_EQ(s.ball.vel, (Vec2{}));

@@ -174,6 +174,20 @@ TEST(AttackRules, GoalLostOutAndTimeout) {
     }
     EXPECT_EQ(o, AttackOutcome::kOut);
   }
+  // The ball resting where nobody reaches it: the referee drops it after drop_ball_time cycles
+  // (clearing every player from it), which ends the episode as out, not a restart played on.
+  {
+    sim::WorldState w = Scene(p, {30, 10}, {30, -10}, {{20, 20}}, {0.0, 0.0});
+    AttackOutcome o = AttackOutcome::kRunning;
+    int t = 0;
+    while (o == AttackOutcome::kRunning) {
+      o = ClassifyCycle(p, s, w, sim::Step(p, &w, std::span<const sim::Command>(none, 3)));
+      ++t;
+    }
+    EXPECT_EQ(o, AttackOutcome::kOut);
+    EXPECT_EQ(t, p.drop_ball_time);
+    EXPECT_EQ(w.mode, sim::PlayMode::kPlayOn);
+  }
   // Nothing happening: a timeout exactly at max_cycles.
   {
     AttackSettings short_run = s;

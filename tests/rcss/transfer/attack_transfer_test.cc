@@ -38,7 +38,10 @@ TEST(AttackTransfer, TheEventsAreReadFromThePlayModeAndTheReferee) {
   seen.mode = sim::PlayMode::kGoalKickR;
   EXPECT_TRUE(ServerAttackEvents(sim::PlayMode::kPlayOn, seen, {}).ball_out);
   seen.mode = sim::PlayMode::kPlayOn;  // a drop ball leaves play_on
-  EXPECT_TRUE(ServerAttackEvents(sim::PlayMode::kPlayOn, seen, {"drop_ball"}).ball_out);
+  e = ServerAttackEvents(sim::PlayMode::kPlayOn, seen, {"drop_ball"});
+  EXPECT_TRUE(e.drop_ball);
+  EXPECT_FALSE(e.ball_out);
+  EXPECT_FALSE(ServerAttackEvents(sim::PlayMode::kPlayOn, seen, {}).drop_ball);
   seen.mode = sim::PlayMode::kAfterGoalR;
   EXPECT_TRUE(ServerAttackEvents(sim::PlayMode::kPlayOn, seen, {}).goal_r);
 }
