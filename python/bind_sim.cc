@@ -227,6 +227,7 @@ py::dict EventsDict(const sim::StepEvents& e) {
   d["goal_r"] = e.goal_r;
   d["ball_out"] = e.ball_out;
   d["mode_changed"] = e.mode_changed;
+  d["drop_ball"] = e.drop_ball;
   d["random_separations"] = e.random_separations;
   return d;
 }

@@ -71,6 +71,15 @@ def test_world_views_follow_the_state_and_are_read_only(params):
     assert w.kickable(params, 0)
 
 
+def test_a_resting_ball_is_dropped_after_drop_ball_time(params):
+    w = stormer.World(params, seed=3)
+    w.add_player(params, "l", 1, (20.0, 0.0))
+    w.set_ball(pos=(1.0, 0.0))
+    drops = [stormer.step(params, w, [None])["drop_ball"] for _ in range(params.drop_ball_time)]
+    assert drops == [False] * (params.drop_ball_time - 1) + [True]
+    assert w.mode == "play_on"
+
+
 def test_copies_are_clones_and_the_same_seed_gives_the_same_run(params):
     a = stormer.scenario.two_v_two(params, 11)
     b = a.copy()
