@@ -1,7 +1,8 @@
 // The referees that move things (PHYSICS.md §11), in the server's order: ball stuck, free kick
-// (per-cycle clearing and the end of restarts), touch (goal, goal line, touch line, the
-// after-goal pause and the kick-off). The mode is changed through ChangeMode, which applies the
-// clearing that a mode change itself triggers.
+// (per-cycle clearing, the players beyond the margin placed on its edge, which PHYSICS.md does
+// not list but rcssserver's FreeKickRef does every cycle, and the end of restarts), touch (goal,
+// goal line, touch line, the after-goal pause and the kick-off). The mode is changed through
+// ChangeMode, which applies the clearing that a mode change itself triggers.
 #include "libsim/referee.h"
 
 #include <cmath>
@@ -118,8 +119,6 @@ void PlaceBall(WorldState* s, Vec2 pos) {
   s->referee.holder = -1;
 }
 
-// A drop ball: the ball placed (clamped onto the pitch), everybody cleared from it, and play on
-// at once (the server's awardDropBall changes to drop_ball and straight on to play_on).
 // Every live player outside the pitch and its margin (|x| <= 57.5, |y| <= 39, edges inside)
 // goes to the nearest edge of that area, its velocity kept: rcssserver's
 // Stadium::placePlayersInField (RArea::nearestEdge: the nearer of the goal-line-parallel and
@@ -148,6 +147,9 @@ bool FreeKickRefereeSkips(PlayMode m) {
          (m >= PlayMode::kPenaltySetupL && m <= PlayMode::kPenaltyScoreR);
 }
 
+// A drop ball: the ball placed (clamped onto the pitch), everybody cleared from it and placed in
+// the field, and play on at once (the server's awardDropBall changes to drop_ball and straight
+// on to play_on); the step's events show it (drop_ball).
 void DropBall(const Params& p, WorldState* s, Vec2 pos, StepEvents* ev) {
   ev->drop_ball = true;
   pos.x = std::fmax(-kPitchHalfLength, std::fmin(kPitchHalfLength, pos.x));
