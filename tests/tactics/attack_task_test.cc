@@ -134,74 +134,56 @@ TEST(AttackStart, BadSettingsAreRefused) {
   EXPECT_NO_THROW(ValidateAttackSettings(AttackSettings{}));
 }
 
+// Steps `w` with every player idle until ClassifyCycle ends the episode; *cycles (if given)
+// receives the steps taken.
+AttackOutcome PlayIdle(const sim::Params& p, const AttackSettings& s, sim::WorldState w,
+                       int* cycles = nullptr, sim::WorldState* end = nullptr) {
+  sim::Command none[sim::WorldState::kMaxPlayers];
+  AttackOutcome o = AttackOutcome::kRunning;
+  int t = 0;
+  while (o == AttackOutcome::kRunning) {
+    o = ClassifyCycle(p, s, w,
+                      sim::Step(p, &w, std::span<const sim::Command>(none, w.num_players)));
+    ++t;
+  }
+  if (cycles != nullptr) *cycles = t;
+  if (end != nullptr) *end = w;
+  return o;
+}
+
 TEST(AttackRules, GoalLostOutAndTimeout) {
   const sim::Params p = V19();
   const AttackSettings s = Settings(1);
-  sim::Command none[4];
+  int t = 0;
   // A ball rolling fast into the goal: a goal within a few cycles.
-  {
-    sim::WorldState w = Scene(p, {30, 10}, {30, -10}, {{20, 20}}, {50.0, 0.0}, {2.0, 0.0});
-    AttackOutcome o = AttackOutcome::kRunning;
-    for (int t = 0; t < 10 && o == AttackOutcome::kRunning; ++t) {
-      o = ClassifyCycle(p, s, w, sim::Step(p, &w, std::span<const sim::Command>(none, 3)));
-    }
-    EXPECT_EQ(o, AttackOutcome::kGoal);
-  }
+  EXPECT_EQ(PlayIdle(p, s, Scene(p, {30, 10}, {30, -10}, {{20, 20}}, {50.0, 0.0}, {2.0, 0.0}), &t),
+            AttackOutcome::kGoal);
+  EXPECT_LE(t, 10);
   // A ball rolling to a defender: lost.
-  {
-    sim::WorldState w = Scene(p, {30, 10}, {30, -10}, {{40, 0}}, {38.0, 0.0}, {1.0, 0.0});
-    AttackOutcome o = AttackOutcome::kRunning;
-    for (int t = 0; t < 10 && o == AttackOutcome::kRunning; ++t) {
-      o = ClassifyCycle(p, s, w, sim::Step(p, &w, std::span<const sim::Command>(none, 3)));
-    }
-    EXPECT_EQ(o, AttackOutcome::kLost);
-  }
+  EXPECT_EQ(PlayIdle(p, s, Scene(p, {30, 10}, {30, -10}, {{40, 0}}, {38.0, 0.0}, {1.0, 0.0}), &t),
+            AttackOutcome::kLost);
+  EXPECT_LE(t, 10);
   // Over the touch line: out.
-  {
-    sim::WorldState w = Scene(p, {30, 10}, {30, -10}, {{40, 0}}, {30.0, 33.0}, {0.0, 2.0});
-    AttackOutcome o = AttackOutcome::kRunning;
-    for (int t = 0; t < 10 && o == AttackOutcome::kRunning; ++t) {
-      o = ClassifyCycle(p, s, w, sim::Step(p, &w, std::span<const sim::Command>(none, 3)));
-    }
-    EXPECT_EQ(o, AttackOutcome::kOut);
-  }
+  EXPECT_EQ(PlayIdle(p, s, Scene(p, {30, 10}, {30, -10}, {{40, 0}}, {30.0, 33.0}, {0.0, 2.0}), &t),
+            AttackOutcome::kOut);
+  EXPECT_LE(t, 10);
   // Wide of the post over the goal line: out, not a goal.
-  {
-    sim::WorldState w = Scene(p, {30, 10}, {30, -10}, {{20, 20}}, {50.0, 12.0}, {2.0, 0.0});
-    AttackOutcome o = AttackOutcome::kRunning;
-    for (int t = 0; t < 10 && o == AttackOutcome::kRunning; ++t) {
-      o = ClassifyCycle(p, s, w, sim::Step(p, &w, std::span<const sim::Command>(none, 3)));
-    }
-    EXPECT_EQ(o, AttackOutcome::kOut);
-  }
+  EXPECT_EQ(PlayIdle(p, s, Scene(p, {30, 10}, {30, -10}, {{20, 20}}, {50.0, 12.0}, {2.0, 0.0}), &t),
+            AttackOutcome::kOut);
+  EXPECT_LE(t, 10);
   // The ball resting where nobody reaches it: the referee drops it after drop_ball_time cycles
   // (clearing every player from it), which ends the episode as out, not a restart played on.
-  {
-    sim::WorldState w = Scene(p, {30, 10}, {30, -10}, {{20, 20}}, {0.0, 0.0});
-    AttackOutcome o = AttackOutcome::kRunning;
-    int t = 0;
-    while (o == AttackOutcome::kRunning) {
-      o = ClassifyCycle(p, s, w, sim::Step(p, &w, std::span<const sim::Command>(none, 3)));
-      ++t;
-    }
-    EXPECT_EQ(o, AttackOutcome::kOut);
-    EXPECT_EQ(t, p.drop_ball_time);
-    EXPECT_EQ(w.mode, sim::PlayMode::kPlayOn);
-  }
+  sim::WorldState end;
+  EXPECT_EQ(PlayIdle(p, s, Scene(p, {30, 10}, {30, -10}, {{20, 20}}, {0.0, 0.0}), &t, &end),
+            AttackOutcome::kOut);
+  EXPECT_EQ(t, p.drop_ball_time);
+  EXPECT_EQ(end.mode, sim::PlayMode::kPlayOn);
   // Nothing happening: a timeout exactly at max_cycles.
-  {
-    AttackSettings short_run = s;
-    short_run.max_cycles = 7;
-    sim::WorldState w = Scene(p, {30, 10}, {30, -10}, {{20, 20}}, {0.0, 0.0});
-    AttackOutcome o = AttackOutcome::kRunning;
-    int t = 0;
-    while (o == AttackOutcome::kRunning) {
-      o = ClassifyCycle(p, short_run, w, sim::Step(p, &w, std::span<const sim::Command>(none, 3)));
-      ++t;
-    }
-    EXPECT_EQ(o, AttackOutcome::kTimeout);
-    EXPECT_EQ(t, 7);
-  }
+  AttackSettings short_run = s;
+  short_run.max_cycles = 7;
+  EXPECT_EQ(PlayIdle(p, short_run, Scene(p, {30, 10}, {30, -10}, {{20, 20}}, {0.0, 0.0}), &t),
+            AttackOutcome::kTimeout);
+  EXPECT_EQ(t, 7);
 }
 
 TEST(Defender, EarliestReachMatchesARealRun) {
