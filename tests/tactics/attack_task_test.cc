@@ -154,23 +154,34 @@ AttackOutcome PlayIdle(const sim::Params& p, const AttackSettings& s, sim::World
 TEST(AttackRules, GoalLostOutAndTimeout) {
   const sim::Params p = V19();
   const AttackSettings s = Settings(1);
+  // Balls that end the episode within a few cycles, every player idle.
+  struct QuickEnd {
+    const char* what;
+    std::vector<sim::Vec2> defenders;
+    sim::Vec2 ball, ball_vel;
+    AttackOutcome want;
+  };
+  const QuickEnd quick[] = {
+      {"rolling fast into the goal: a goal",
+       {{20, 20}},
+       {50.0, 0.0},
+       {2.0, 0.0},
+       AttackOutcome::kGoal},
+      {"rolling to a defender: lost", {{40, 0}}, {38.0, 0.0}, {1.0, 0.0}, AttackOutcome::kLost},
+      {"over the touch line: out", {{40, 0}}, {30.0, 33.0}, {0.0, 2.0}, AttackOutcome::kOut},
+      {"wide of the post over the goal line: out, not a goal",
+       {{20, 20}},
+       {50.0, 12.0},
+       {2.0, 0.0},
+       AttackOutcome::kOut},
+  };
   int t = 0;
-  // A ball rolling fast into the goal: a goal within a few cycles.
-  EXPECT_EQ(PlayIdle(p, s, Scene(p, {30, 10}, {30, -10}, {{20, 20}}, {50.0, 0.0}, {2.0, 0.0}), &t),
-            AttackOutcome::kGoal);
-  EXPECT_LE(t, 10);
-  // A ball rolling to a defender: lost.
-  EXPECT_EQ(PlayIdle(p, s, Scene(p, {30, 10}, {30, -10}, {{40, 0}}, {38.0, 0.0}, {1.0, 0.0}), &t),
-            AttackOutcome::kLost);
-  EXPECT_LE(t, 10);
-  // Over the touch line: out.
-  EXPECT_EQ(PlayIdle(p, s, Scene(p, {30, 10}, {30, -10}, {{40, 0}}, {30.0, 33.0}, {0.0, 2.0}), &t),
-            AttackOutcome::kOut);
-  EXPECT_LE(t, 10);
-  // Wide of the post over the goal line: out, not a goal.
-  EXPECT_EQ(PlayIdle(p, s, Scene(p, {30, 10}, {30, -10}, {{20, 20}}, {50.0, 12.0}, {2.0, 0.0}), &t),
-            AttackOutcome::kOut);
-  EXPECT_LE(t, 10);
+  for (const QuickEnd& q : quick) {
+    EXPECT_EQ(PlayIdle(p, s, Scene(p, {30, 10}, {30, -10}, q.defenders, q.ball, q.ball_vel), &t),
+              q.want)
+        << q.what;
+    EXPECT_LE(t, 10) << q.what;
+  }
   // The ball resting where nobody reaches it: the referee drops it after drop_ball_time cycles
   // (clearing every player from it), which ends the episode as out, not a restart played on.
   sim::WorldState end;
